@@ -215,14 +215,15 @@ Status set_sim_config(SimConfig& config, std::string_view key, std::string_view 
       return s;
     }
   }
-  return Status::error("unknown sim key '" + std::string(key) + "'");
+  // Key first, like every other config message, so a caller's prefix reads "vehicle.a.sim.warp: ...".
+  return Status::error(std::string(key) + ": unknown key (see flotillad --help-config)");
 }
 
 hal::Result<std::string> get_sim_config(const SimConfig& config, std::string_view key) {
   for (const SimConfigKey& k : sim_config_keys()) {
     if (k.key == key) return k.get(config);
   }
-  return hal::Result<std::string>::failure("unknown sim key '" + std::string(key) + "'");
+  return hal::Result<std::string>::failure(std::string(key) + ": unknown key (see flotillad --help-config)");
 }
 
 Status validate_sim_config(const SimConfig& c) {

@@ -94,13 +94,15 @@ TEST(SimConfig, SeedIsUnsigned64) {
   EXPECT_FALSE(set_sim_config(c, "sim.seed", "").ok());
 }
 
-// Tests that an unknown key is reported by name.
+// Tests that an unknown key is reported key first (callers prefix it, e.g. "vehicle.a.").
 TEST(SimConfig, UnknownKeyIsReported) {
   SimConfig c;
   const Status s = set_sim_config(c, "sim.warp", "2");
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.message(), "unknown sim key 'sim.warp'");
-  EXPECT_FALSE(get_sim_config(c, "sim.warp").ok());
+  EXPECT_EQ(s.message(), "sim.warp: unknown key (see flotillad --help-config)");
+  const hal::Result<std::string> g = get_sim_config(c, "sim.warp");
+  ASSERT_FALSE(g.ok());
+  EXPECT_EQ(g.error(), "sim.warp: unknown key (see flotillad --help-config)");
 }
 
 // Tests that parse_sim_config applies key=value lines, skipping comments and blanks.
