@@ -7,7 +7,8 @@
 namespace flotilla::hal::dronecan {
 namespace {
 
-constexpr unsigned kEcefBits = 36 * 3 + 4 + 32 * 3;
+// An ECEFPositionVelocity element with an empty covariance: velocity, position, void6, 6-bit length.
+constexpr unsigned kEcefMinBits = 32 * 3 + 36 * 3 + 6 + 6;
 
 bool fits_unsigned(uint64_t v, unsigned bits) {
   return v < (uint64_t{1} << bits);
@@ -56,6 +57,10 @@ Result<std::vector<uint8_t>> encode(const GnssFix2& m) {
       if (!fits_signed(p, 36))
         return R::failure(exceeds("ecef.position_xyz_mm", static_cast<long long>(p), 36, true));
     }
+    if (m.ecef->covariance.size() > EcefPositionVelocity::kMaxCovariance) {
+      return R::failure("ecef.covariance length " + std::to_string(m.ecef->covariance.size()) +
+                        " exceeds 36");
+    }
   }
   BitWriter w;
   w.write_unsigned(m.timestamp_us, 56);
@@ -75,10 +80,12 @@ Result<std::vector<uint8_t>> encode(const GnssFix2& m) {
   w.write_unsigned(m.covariance.size(), 6);
   for (float c : m.covariance) w.write_float16(c);
   w.write_float16(m.pdop);
-  if (m.ecef) {
-    for (int64_t p : m.ecef->position_xyz_mm) w.write_signed(p, 36);
-    w.write_void(4);
+  if (m.ecef) {  // the tail array's only element: no count before it, but its covariance keeps its length
     for (float v : m.ecef->velocity_xyz_mps) w.write_float32(v);
+    for (int64_t p : m.ecef->position_xyz_mm) w.write_signed(p, 36);
+    w.write_void(6);
+    w.write_unsigned(m.ecef->covariance.size(), 6);
+    for (float c : m.ecef->covariance) w.write_float16(c);
   }
   return R(w.bytes());
 }
@@ -131,12 +138,25 @@ Result<GnssFix2> decode_gnss_fix2(std::span<const uint8_t> payload) {
   if (field)
     return R::failure(std::string("Fix2 truncated at ") + field + " (length " +
                       std::to_string(payload.size()) + ")");
-  if (r.bits_remaining() >= kEcefBits) {
+  if (r.bits_remaining() >= 8) {  // the tail array holds an element
+    if (r.bits_remaining() < kEcefMinBits) {
+      return R::failure("Fix2 ECEF element truncated (" + std::to_string(r.bits_remaining()) +
+                        " bits, needs " + std::to_string(kEcefMinBits) + ")");
+    }
     EcefPositionVelocity e;
-    for (int64_t& p : e.position_xyz_mm) p = s("ecef.position_xyz_mm", 36);
-    r.skip(4);
     for (float& v : e.velocity_xyz_mps) v = f32("ecef.velocity_xyz");
-    m.ecef = e;
+    for (int64_t& p : e.position_xyz_mm) p = s("ecef.position_xyz_mm", 36);
+    r.skip(6);
+    const uint64_t n_ecef_cov = u("ecef.covariance length", 6);
+    if (n_ecef_cov > EcefPositionVelocity::kMaxCovariance) {
+      return R::failure("Fix2 ecef.covariance length " + std::to_string(n_ecef_cov) + " exceeds 36");
+    }
+    for (uint64_t i = 0; i < n_ecef_cov && !field; ++i) e.covariance.push_back(f16("ecef.covariance"));
+    if (field) {
+      return R::failure(std::string("Fix2 truncated at ") + field + " (length " +
+                        std::to_string(payload.size()) + ")");
+    }
+    m.ecef = std::move(e);
   }
   if (r.bits_remaining() >= 8) {
     return R::failure("Fix2 has " + std::to_string(r.bits_remaining()) +

@@ -3,8 +3,11 @@
 //   num_leap_seconds | int37 longitude_deg_1e8 | int37 latitude_deg_1e8 | int27 height_ellipsoid_mm | int27
 //   height_msl_mm | float32[3] ned_velocity | uint6 sats_used | uint2 status | uint4 mode | uint6 sub_mode |
 //   float16[<=36] covariance (6-bit length) | float16 pdop | ECEFPositionVelocity[<=1] (last field, tail
-//   array optimisation:
-//       int36[3] position_xyz_mm | void4 | float32[3] velocity_xyz)
+//   array optimisation: no length, the element count comes from the payload length). The element itself is
+//   not the last field of the top-level type, so its own array keeps its length prefix:
+//       float32[3] velocity_xyz | int36[3] position_xyz_mm | void6 | float16[<=36] covariance (6-bit length)
+// The data type signature 0xCA41E7000F37435F is the CRC-64-WE of exactly this layout (see
+// tests/dronecan/dsdl_signature_test.cpp); an ECEF element laid out otherwise would not match it.
 #pragma once
 
 #include <array>
@@ -20,8 +23,11 @@ namespace flotilla::hal::dronecan {
 
 /// uavcan.equipment.gnss.ECEFPositionVelocity.
 struct EcefPositionVelocity {
-  std::array<int64_t, 3> position_xyz_mm{};  ///< int36 each
-  std::array<float, 3> velocity_xyz_mps{};   ///< float32 each
+  static constexpr size_t kMaxCovariance = 36;  ///< covariance capacity
+
+  std::array<float, 3> velocity_xyz_mps{};   ///< float32 each, metres per second
+  std::array<int64_t, 3> position_xyz_mm{};  ///< int36 each, millimetres
+  std::vector<float> covariance;             ///< up to 36, float16 on the wire
 
   bool operator==(const EcefPositionVelocity&) const = default;
 };
@@ -59,11 +65,11 @@ struct GnssFix2 {
   bool operator==(const GnssFix2&) const = default;
 };
 
-/// Serialises `msg` (50..148 bytes, so always multi-frame). Fails, naming the field, when a value exceeds
-/// its bit width (e.g. "sats_used 70 exceeds 63") or covariance has more than 36 entries.
+/// Serialises `msg` (50..221 bytes, so always multi-frame). Fails, naming the field, when a value exceeds
+/// its bit width (e.g. "sats_used 70 exceeds uint6") or a covariance has more than 36 entries.
 Result<std::vector<uint8_t>> encode(const GnssFix2& msg);
-/// Parses a Fix2 payload. Fails on truncation (naming the field) or trailing bits that are not an ECEF
-/// element.
+/// Parses a Fix2 payload. Fails on truncation (naming the field), an ECEF element cut short, or trailing
+/// bits after at most one ECEF element.
 Result<GnssFix2> decode_gnss_fix2(std::span<const uint8_t> payload);
 
 }  // namespace flotilla::hal::dronecan

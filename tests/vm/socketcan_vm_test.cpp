@@ -54,6 +54,8 @@ GnssFix2 big_fix() {
   fix.status = GnssFix2::k3dFix;
   fix.covariance = std::vector<float>(6, 0.25f);
   fix.pdop = 1.5f;
+  fix.ecef = EcefPositionVelocity{
+      {0.5f, -1.0f, 0.25f}, {-2'301'234'567LL, -3'612'345'678LL, 4'678'901'234LL}, {1.0f}};
   return fix;
 }
 
