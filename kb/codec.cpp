@@ -140,8 +140,8 @@ Status decode_record(ByteReader& in, LocalKeys local, Record& out) {
 
 Status decode_records(std::span<const uint8_t> bytes, uint32_t count, LocalKeys local,
                       std::vector<Record>& out) {
-  // The smallest record is kFixedBytes + 1 key byte + 8: a count beyond that is a lie, reject before
-  // reserving.
+  // The smallest record is kFixedBytes + 1 key byte + 4 (an empty string or array): a count beyond that is a
+  // lie, reject before reserving.
   if (size_t{count} * (kFixedBytes + 1 + 4) > bytes.size()) {
     return fail("record count " + std::to_string(count) + " exceeds what " + std::to_string(bytes.size()) +
                 " bytes can hold");

@@ -42,6 +42,25 @@ TEST(Codec, LayoutIsLittleEndianAsDocumented) {
   EXPECT_EQ(bytes, expected);
 }
 
+// Tests that the smallest records (1-byte key, empty string or array) take 23 bytes and that a record count
+// at that bound is accepted, one past it refused before decoding.
+TEST(Codec, SmallestRecordsAre23Bytes) {
+  const std::vector<Record> smallest = {
+      Record{"s", std::string(), {1, 1}},
+      Record{"i", std::vector<int64_t>{}, {2, 1}},
+      Record{"d", std::vector<double>{}, {3, 1}},
+  };
+  auto bytes = encode_records(smallest);
+  ASSERT_EQ(bytes.size(), 3u * 23u);
+  std::vector<Record> out;
+  ASSERT_TRUE(decode_records(bytes, 3, LocalKeys::kReject, out).ok());
+  EXPECT_EQ(out, smallest);
+  out.clear();
+  EXPECT_NE(decode_records(bytes, 4, LocalKeys::kReject, out).message().find("record count 4"),
+            std::string::npos);
+  EXPECT_TRUE(out.empty());
+}
+
 // Tests that every truncation of a valid encoding is rejected and leaves the output untouched.
 TEST(Codec, RejectsEveryTruncation) {
   auto records = sample_records();
