@@ -314,6 +314,7 @@ void Daemon::reload() {
   send_period_s_ = 1.0 / next.real("send.hz");
   snapshot_period_s_ = next.real("snapshot.interval_s");
   set_log_level(next.text("log.level"));
+  if (shell_) shell_->set_allow_set(next.boolean("shell.allow_set"));
   if (algorithm) selector_->install(std::move(algorithm));
   config_ = std::move(next);
   log_info("SIGHUP: configuration reloaded");

@@ -84,6 +84,7 @@ ShellServer::ShellServer(kb::KnowledgeBase& kb, const ShellConfig& cfg, ShellHoo
     : kb_(kb),
       cfg_(cfg),
       hooks_(std::move(hooks)),
+      allow_set_(cfg.allow_set),
       bucket_(cfg.max_requests_per_s, std::max(1.0, cfg.max_requests_per_s), TokenBucket::Clock::now()) {}
 
 ShellServer::~ShellServer() {
@@ -183,7 +184,7 @@ std::string ShellServer::execute_locked(std::string_view request, bool from_loop
   if (command == nullptr) {
     return shell_error("unknown command \"" + std::string(name.substr(0, 64)) + "\" (try help)");
   }
-  if (command->modifies && !cfg_.allow_set) {
+  if (command->modifies && !allow_set_.load(std::memory_order_relaxed)) {
     return shell_error(std::string(name) + " disabled (shell.allow_set=false)");
   }
   if (verifier_ && !authenticated && (command->modifies || !from_loopback)) {

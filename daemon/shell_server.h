@@ -39,6 +39,9 @@ class ShellServer {
   void stop();
   /// The bound UDP port (the ephemeral one when cfg.port was 0).
   uint16_t bound_port() const { return port_; }
+  /// Turns `set` and `algorithm` on or off from the next request on (shell.allow_set changed by SIGHUP).
+  /// Thread-safe. @see ShellConfig::allow_set
+  void set_allow_set(bool allow) { allow_set_.store(allow, std::memory_order_relaxed); }
 
   /// Executes one request text (a trailing newline is ignored) and returns the reply text. `from_loopback`:
   /// the sender is 127.0.0.0/8; `authenticated`: the caller already checked a MAC (a "mac ..." request is
@@ -66,6 +69,7 @@ class ShellServer {
   UniqueFd wake_;
   uint16_t port_ = 0;
   std::thread thread_;
+  std::atomic<bool> allow_set_;  // starts as cfg_.allow_set; set_allow_set() changes it
 
   std::mutex execute_mutex_;
   std::optional<RequestVerifier> verifier_;  // set iff cfg_.key_file is; guarded by execute_mutex_

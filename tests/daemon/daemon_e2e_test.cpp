@@ -233,5 +233,30 @@ TEST(DaemonLifecycle, SighupRejectsBadFile) {
   EXPECT_NE(stats->find("loop.hz=25\n"), std::string::npos) << *stats;
 }
 
+// Tests that shell.allow_set, a live key, takes effect on SIGHUP: set works, then is refused after the
+// reload.
+TEST(DaemonLifecycle, SighupAppliesShellAllowSet) {
+  const std::string dir = make_temp_dir();
+  const std::string conf = dir + "/d.conf";
+  Node n{"boat5", free_udp_port(), free_udp_port()};
+  std::ofstream(conf) << "shell.allow_set = true\n";
+  auto args = daemon_args(n, {}, conf);
+  // Let the file own shell.allow_set (--set would win).
+  auto at = std::find(args.begin(), args.end(), "shell.allow_set=true");
+  ASSERT_NE(at, args.end());
+  args.erase(at - 1, at + 1);
+  Process p(args, dir + "/log");
+  ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
+  EXPECT_EQ(udp_request(n.shell_port, "set note 1").value_or("none"), "note=1\n");
+
+  std::ofstream(conf, std::ios::trunc) << "shell.allow_set = false\n";
+  p.signal(SIGHUP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(udp_request(n.shell_port, "set note 2").value_or("none"),
+            "ERR set disabled (shell.allow_set=false)\n")
+      << p.log();
+  EXPECT_EQ(wait_for(n.shell_port, "note", "1", 500), "note=1");
+}
+
 }  // namespace
 }  // namespace flotilla::testing
