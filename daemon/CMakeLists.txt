@@ -10,6 +10,7 @@ add_library(flotilla_daemon STATIC
   daemon.cpp
   key_value_text.cpp
   log.cpp
+  lockstep_gate.cpp
   loop_timer.cpp
   platform_factory.cpp
   recorder.cpp

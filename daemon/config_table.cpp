@@ -67,9 +67,10 @@ constexpr std::array kKeys = {
         "start handshake (the SIL launcher): once initialised, send X_FLOTILLA_INITIALIZED=1 to "
         "NOTIFY_SOCKET, then read tick 0's CLOCK_MONOTONIC ns (decimal, one line) from this inherited fd; "
         "it wins over loop.epoch_mono_ns; -1 = off"},
-    ConfigKey{"loop.catch_up", T::kBool, "false", 0, 0, "", false, "",
-              "SIL at high sim.time_scale: run late ticks at once, each on its own virtual time, instead of "
-              "skipping them (at most 1 virtual s behind); never on a real vehicle"},
+    ConfigKey{"loop.lockstep_fd", T::kInt, "-1", -1, 1023, "", false, "",
+              "SIL fleets (the launcher): an inherited fd of a lockstep gate; a tick then starts at its "
+              "deadline and once the whole fleet has finished the previous one (late ticks slow the fleet, "
+              "none is skipped); -1 = off"},
     ConfigKey{"send.hz", T::kDouble, "5", 0.1, 1000, "Hz", true, "",
               "rate at which changed knowledge is gossiped (at most loop.hz)"},
     ConfigKey{"transport.mode", T::kEnum, "unicast", 0, 0, "", false, "unicast|broadcast|multicast|none",

@@ -91,7 +91,7 @@ Daemon::Daemon(Config config, std::string config_path, std::vector<std::string> 
       overrides_(std::move(overrides)),
       flags_(flags),
       agent_id_(config_.text("agent.id")),
-      timer_(config_.real("loop.hz"), config_.real("sim.time_scale"), config_.boolean("loop.catch_up")) {}
+      timer_(config_.real("loop.hz"), config_.real("sim.time_scale")) {}
 
 Daemon::~Daemon() {
   if (shell_) shell_->stop();
@@ -111,6 +111,12 @@ Status Daemon::init() {
   set_log_level(config_.text("log.level"));
   set_log_tag(agent_id_);
   kb_ = std::make_unique<kb::KnowledgeBase>(kb::writer_id_for(agent_id_));
+  if (const int64_t fd = config_.integer("loop.lockstep_fd"); fd >= 0) {
+    lockstep_.emplace();
+    if (Status s = LockstepGate::attach(static_cast<int>(fd), *lockstep_); !s.ok()) {
+      return Status::error("loop.lockstep_fd: " + s.message());
+    }
+  }
 
   const std::string state_dir = config_.text("state.dir");
   if (!state_dir.empty()) {
@@ -309,8 +315,12 @@ void Daemon::reload() {
       return;
     }
   }
+  if (lockstep_ && next.real("loop.hz") != config_.real("loop.hz")) {
+    log_error("SIGHUP: loop.hz cannot change in lockstep (the fleet shares one rate); nothing changed");
+    return;
+  }
   // All checks passed: apply everything at once.
-  timer_.set_rate(next.real("loop.hz"));
+  (void)timer_.set_rate(next.real("loop.hz"));
   send_period_s_ = 1.0 / next.real("send.hz");
   snapshot_period_s_ = next.real("snapshot.interval_s");
   set_log_level(next.text("log.level"));
@@ -328,7 +338,6 @@ std::string Daemon::stats_text() const {
     << "loop.ticks=" << s.ticks << "\n"
     << "loop.overruns=" << s.overruns << "\n"
     << "loop.skipped=" << s.skipped << "\n"
-    << "loop.caught_up=" << s.caught_up << "\n"
     << "loop.lateness_p50_us=" << s.lateness_p50_us << "\n"
     << "loop.lateness_p99_us=" << s.lateness_p99_us << "\n"
     << "loop.lateness_max_us=" << s.lateness_max_us << "\n"
@@ -381,6 +390,7 @@ int Daemon::run() {
       return 1;
     }
   }
+  if (lockstep_) timer_.lock_step(&*lockstep_);
   timer_.start(epoch);
   bool ready = false;
   while (!flags_.stop.load()) {

@@ -4,12 +4,14 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "algorithms/algorithm.h"
 #include "daemon/algorithm_selector.h"
 #include "daemon/comm_failsafe.h"
 #include "daemon/config.h"
+#include "daemon/lockstep_gate.h"
 #include "daemon/loop_timer.h"
 #include "daemon/recorder.h"
 #include "daemon/shell_server.h"
@@ -65,6 +67,7 @@ class Daemon {
   std::unique_ptr<AlgorithmSelector> selector_;
   std::unique_ptr<Recorder> recorder_;
   LoopTimer timer_;
+  std::optional<LockstepGate> lockstep_;  // loop.lockstep_fd
   SystemdNotifier notifier_;
   CommFailsafe comm_failsafe_;  // failsafe.comm_timeout_s
 

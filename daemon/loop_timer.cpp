@@ -23,8 +23,7 @@ int64_t mono_ns() {
 
 }  // namespace
 
-LoopTimer::LoopTimer(double hz, double time_scale, bool catch_up)
-    : hz_(hz), time_scale_(time_scale), catch_up_(catch_up) {
+LoopTimer::LoopTimer(double hz, double time_scale) : hz_(hz), time_scale_(time_scale) {
   period_ns_ = static_cast<int64_t>(1e9 / (hz_ * time_scale_));
   lateness_us_.reserve(kWindow);
 }
@@ -32,7 +31,7 @@ LoopTimer::LoopTimer(double hz, double time_scale, bool catch_up)
 void LoopTimer::start(int64_t epoch_mono_ns) {
   const int64_t now = mono_ns();
   int64_t first = epoch_mono_ns > 0 ? epoch_mono_ns : now;
-  if (first < now) {
+  if (first < now && gate_ == nullptr) {
     // Joined late: tick 0 was in the past. Begin at the next deadline, with virtual time to match.
     // It counts as one overrun of tick 0, so a fleet started on a loaded machine shows it.
     const int64_t behind = (now - first) / period_ns_ + 1;
@@ -46,32 +45,46 @@ void LoopTimer::start(int64_t epoch_mono_ns) {
   first_ = true;
 }
 
-void LoopTimer::set_rate(double hz) {
+bool LoopTimer::set_rate(double hz) {
+  if (gate_ != nullptr) return hz == hz_;
   hz_ = hz;
   period_ns_ = static_cast<int64_t>(1e9 / (hz_ * time_scale_));
+  return true;
+}
+
+bool LoopTimer::wait_at_gate() {
+  if (!arrived_) {
+    // Paced by time_scale when the fleet keeps up; a late tick is never skipped, the fleet just runs slower.
+    // A late fleet does not sleep at all: even a sleep that returns at once costs a costly kernel round
+    // trip in a virtual machine, and a lock-stepped fleet running flat out is late at every tick.
+    if (mono_ns() < to_ns(deadline_) &&
+        clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline_, nullptr) == EINTR) {
+      return false;
+    }
+    gate_->arrive();
+    arrived_ = true;
+  }
+  if (!gate_->wait(50)) return false;
+  arrived_ = false;
+  record_lateness(static_cast<double>(std::max<int64_t>(0, mono_ns() - to_ns(deadline_))) / 1000.0);
+  if (first_) {
+    first_ = false;
+  } else {
+    virtual_s_ += 1.0 / hz_;
+  }
+  deadline_ = from_ns(to_ns(deadline_) + period_ns_);
+  return true;
 }
 
 bool LoopTimer::wait() {
+  if (gate_ != nullptr) return wait_at_gate();
   if (first_) {
     // The first tick runs at start(); its deadline is "now".
     first_ = false;
   } else {
     int64_t next = to_ns(deadline_) + period_ns_;
     const int64_t now = mono_ns();
-    const int64_t backlog = catch_up_ ? std::max<int64_t>(1, static_cast<int64_t>(hz_)) : 0;
-    if (catch_up_ && now > next && now <= next + backlog * period_ns_) {
-      // Late, within the backlog allowed: run this tick at once, on its own virtual time.
-      std::lock_guard<std::mutex> guard(stats_mutex_);
-      ++caught_up_;
-    } else if (catch_up_ && now > next) {
-      // More than a virtual second behind: skip down to the backlog allowed, and count the overrun.
-      const int64_t missed = (now - next) / period_ns_ - backlog + 1;
-      next += missed * period_ns_;
-      virtual_s_ += static_cast<double>(missed) / hz_;
-      std::lock_guard<std::mutex> guard(stats_mutex_);
-      ++overruns_;
-      skipped_ += static_cast<uint64_t>(missed);
-    } else if (!catch_up_ && now > next + period_ns_ / 10) {
+    if (now > next + period_ns_ / 10) {
       // The last tick ran past its successor's deadline: count it and skip to the first future deadline.
       const int64_t missed = (now - next) / period_ns_ + 1;
       next += missed * period_ns_;
@@ -110,7 +123,6 @@ LoopStats LoopTimer::stats() const {
     s.ticks = ticks_;
     s.overruns = overruns_;
     s.skipped = skipped_;
-    s.caught_up = caught_up_;
     s.lateness_max_us = max_us_;
   }
   if (copy.empty()) return s;

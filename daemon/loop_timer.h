@@ -1,10 +1,8 @@
 // Fixed-rate timing for the MAPE-K loop: absolute CLOCK_MONOTONIC deadlines (no drift), overruns counted and
 // skipped (never a burst to catch up), and a virtual clock for SIL (sim.time_scale).
-// SIL at a high time scale may instead CATCH UP (loop.catch_up): a late tick is followed at once by the next
-// one, each on its own virtual time, so the loop still runs at its designed rate in virtual time. Only a
-// backlog of more than one virtual second is skipped, and that counts as an overrun. The price: the
-// daemons' virtual clocks drift apart by up to that backlog, which on a loaded machine distorted Paparazzi
-// outcomes more than skipping did (docs/VERIFY.md), so the SIL launcher leaves it off.
+// A SIL fleet may instead run in lockstep (lock_step(), loop.lockstep_fd): each tick starts when the whole
+// fleet has finished the previous one and its deadline has come. A late tick is never skipped (the fleet
+// runs slower than time_scale instead), so virtual time is exactly tick / hz and shared by the fleet.
 #pragma once
 
 #include <cstdint>
@@ -12,14 +10,15 @@
 #include <mutex>
 #include <vector>
 
+#include "daemon/lockstep_gate.h"
+
 namespace flotilla::daemon {
 
 /// Lateness figures over the most recent ticks.
 struct LoopStats {
   uint64_t ticks = 0;
-  uint64_t overruns = 0;       ///< ticks that ran past the next deadline (catch-up: that skipped deadlines)
+  uint64_t overruns = 0;       ///< ticks that ran past the next deadline
   uint64_t skipped = 0;        ///< deadlines skipped because of overruns (virtual time still advanced)
-  uint64_t caught_up = 0;      ///< catch-up mode: late ticks run at once instead of skipped
   double lateness_p50_us = 0;  ///< wake-up time minus deadline, wall microseconds
   double lateness_p99_us = 0;
   double lateness_max_us = 0;
@@ -28,8 +27,11 @@ struct LoopStats {
 class LoopTimer {
  public:
   /// A timer ticking at `hz` virtual ticks per virtual second; `time_scale` virtual seconds pass per wall
-  /// second. With @p catch_up, late ticks run back to back (at most one virtual second behind).
-  LoopTimer(double hz, double time_scale, bool catch_up = false);
+  /// second.
+  LoopTimer(double hz, double time_scale);
+
+  /// From now on ticks wait at `gate` (not owned; it outlives the timer's use) instead of deadlines.
+  void lock_step(LockstepGate* gate) { gate_ = gate; }
 
   /// Sets the first deadline (tick 0) to `epoch_mono_ns` (CLOCK_MONOTONIC), or to now if 0. Several processes
   /// given the same epoch share one virtual clock. Starting late skips the deadlines already past and counts
@@ -38,11 +40,12 @@ class LoopTimer {
 
   /// Sleeps until the next deadline. If the previous tick overran past that deadline, counts one overrun and
   /// moves to the first deadline still in the future. Returns false if the sleep was interrupted by a signal
-  /// (the caller checks its flags and calls wait() again).
+  /// (the caller checks its flags and calls wait() again). In lockstep: waits for the deadline and then for
+  /// the fleet, returning false every 50 ms meanwhile; lateness is then how far the fleet lags time_scale.
   bool wait();
 
-  /// Changes the rate from the next tick on (SIGHUP).
-  void set_rate(double hz);
+  /// Changes the rate from the next tick on (SIGHUP). False in lockstep: the fleet shares one rate.
+  bool set_rate(double hz);
 
   /// Virtual seconds since start(), advancing exactly 1/hz per deadline (skipped deadlines included).
   double now_s() const { return virtual_s_; }
@@ -51,13 +54,15 @@ class LoopTimer {
   LoopStats stats() const;
 
  private:
+  bool wait_at_gate();
   void record_lateness(double us);
 
   double hz_;
   double time_scale_;
-  bool catch_up_;
-  int64_t period_ns_;    // wall nanoseconds per tick
-  timespec deadline_{};  // next absolute deadline
+  LockstepGate* gate_ = nullptr;
+  bool arrived_ = false;  // lockstep: arrived at the gate, not yet through
+  int64_t period_ns_;     // wall nanoseconds per tick
+  timespec deadline_{};   // next absolute deadline
   double virtual_s_ = 0;
   bool first_ = true;
 
@@ -67,7 +72,6 @@ class LoopTimer {
   uint64_t ticks_ = 0;
   uint64_t overruns_ = 0;
   uint64_t skipped_ = 0;
-  uint64_t caught_up_ = 0;
   double max_us_ = 0;
 };
 

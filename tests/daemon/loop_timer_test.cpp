@@ -46,28 +46,6 @@ TEST(LoopTimer, LateStartCountsAsAnOverrun) {
   EXPECT_NEAR(t.now_s(), static_cast<double>(s.skipped) / 100.0, 1e-9);
 }
 
-// Tests that in catch-up mode a tick running three periods long is followed by the missed ticks at once, each
-// on its own virtual time (no deadline skipped, no overrun), and that only a backlog of more than one
-// virtual second is skipped and counted.
-TEST(LoopTimer, CatchUpRunsLateTicksInsteadOfSkipping) {
-  LoopTimer t(10, 10, /*catch_up=*/true);  // 10 ms wall period, backlog allowed 10 ticks = 100 ms
-  t.start();
-  ASSERT_TRUE(t.wait());
-  ::usleep(35000);  // 3.5 periods late
-  for (int i = 0; i < 4; ++i) ASSERT_TRUE(t.wait());
-  LoopStats s = t.stats();
-  EXPECT_EQ(s.skipped, 0u);
-  EXPECT_EQ(s.overruns, 0u);
-  EXPECT_GE(s.caught_up, 3u);
-  EXPECT_NEAR(t.now_s(), 0.4, 1e-9);  // four ticks after tick 0, exactly
-  ::usleep(250000);                   // 25 periods: 15 more than the backlog allowed
-  ASSERT_TRUE(t.wait());
-  s = t.stats();
-  EXPECT_EQ(s.overruns, 1u);
-  EXPECT_GE(s.skipped, 14u);
-  EXPECT_LE(s.skipped, 20u);
-}
-
 // Tests that lateness percentiles are reported once ticks have run.
 TEST(LoopTimer, ReportsLateness) {
   LoopTimer t(200, 1);

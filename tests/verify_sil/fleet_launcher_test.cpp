@@ -1,6 +1,6 @@
-// The launcher (run_mission) with real flotillad processes: the start handshake, the retry of a launch whose
-// daemon lost its port, and that real failures (a daemon that cannot start, one that dies mid-mission) stay
-// errors. Wrapper scripts stand in for flotillad where a failure must be provoked.
+// The launcher (run_mission) with real flotillad processes: the start handshake, lockstep, the retry of a
+// launch whose daemon lost its port, and that real failures (a daemon that cannot start, one that dies
+// mid-mission) stay errors. Wrapper scripts stand in for flotillad where a failure must be provoked.
 #include "verify/sil/fleet_launcher.h"
 
 #include <gtest/gtest.h>
@@ -81,6 +81,40 @@ TEST(FleetLauncher, StartHandshakeRunsEveryVehicleFromTimeZero) {
     EXPECT_TRUE(v.knows_everyone) << v.id;
     EXPECT_GE(v.ticks + v.overruns * 5, 190u) << v.id << ": started late or skipped most ticks";
   }
+  cleanup(dir);
+}
+
+// Tests that a lock-stepped fleet at the highest time scale (faster than the machine) skips no tick and
+// stops together at the gate: mission 20 s + 2 s margin at 10 Hz opens 221 ticks at most.
+TEST(FleetLauncher, LockstepFleetSkipsNoTickAndStopsAtTheGate) {
+  const std::string dir = temp_dir();
+  Scenario s = mini_scenario();
+  ASSERT_TRUE(s.lockstep);  // the default
+  s.time_scale = 1000;
+  MissionResult r;
+  ASSERT_TRUE(
+      run_mission(s, resolve(s), LaunchOptions{FLOTILLAD_PATH, dir + "/m", false, 0, nullptr}, r).ok());
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_GE(r.sim_seconds, 20.0);
+  for (const VehicleResult& v : r.vehicles) {
+    EXPECT_EQ(v.overruns, 0u) << v.id;
+    EXPECT_GE(v.ticks, 200u) << v.id;
+    EXPECT_LE(v.ticks, 221u) << v.id << ": ran past the gate's limit";
+  }
+  cleanup(dir);
+}
+
+// Tests that lockstep refuses a fleet whose vehicles tick at different rates, naming both.
+TEST(FleetLauncher, LockstepNeedsOneLoopRate) {
+  const std::string dir = temp_dir();
+  Scenario s = mini_scenario();
+  std::vector<ResolvedVehicle> vehicles = resolve(s);
+  vehicles[1].settings["loop.hz"] = "20";
+  MissionResult r;
+  const Status st = run_mission(s, vehicles, LaunchOptions{FLOTILLAD_PATH, dir + "/m", false, 0, nullptr}, r);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("same loop.hz"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("cam has 20"), std::string::npos) << st.message();
   cleanup(dir);
 }
 

@@ -44,6 +44,18 @@ TEST(Scenario, ReportsBadLines) {
   EXPECT_NE(errors[4].find("t.conf:5:"), std::string::npos) << errors[4];
 }
 
+// Tests that mission.lockstep is on by default and takes only true or false.
+TEST(Scenario, LockstepIsABoolean) {
+  std::vector<std::string> errors;
+  EXPECT_TRUE(parse("mission.lockstep = false\nvehicle.a.hal = sim\n", errors).lockstep == false);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_TRUE(parse("vehicle.a.hal = sim\n", errors).lockstep);
+  (void)parse("mission.lockstep = maybe\nvehicle.a.hal = sim\n", errors);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("t.conf:1: mission.lockstep: expected true or false"), std::string::npos)
+      << errors[0];
+}
+
 // Tests that ${NAME} must name a declared input, and that inputs substitute per trial deterministically.
 TEST(Scenario, SubstitutesInputsPerTrial) {
   std::vector<std::string> errors;

@@ -61,6 +61,9 @@ Status set_scenario_key(Scenario& s, Defaults& defaults, std::string_view key, s
     return number(key, value, 1, 86400, s.duration_s);
   } else if (key == "mission.time_scale") {
     return number(key, value, 0.1, 1000, s.time_scale);
+  } else if (key == "mission.lockstep") {
+    if (value != "true" && value != "false") return Status::error("mission.lockstep: expected true or false");
+    s.lockstep = value == "true";
   } else if (key == "mission.domain") {
     if (value.empty()) return Status::error("mission.domain: must not be empty");
     s.domain = value;

@@ -26,6 +26,7 @@ struct Scenario {
   std::string name;                   ///< mission.name (default: file name)
   double duration_s = 300;            ///< mission.duration_s, simulated seconds
   double time_scale = 50;             ///< mission.time_scale, simulated seconds per wall second
+  bool lockstep = true;               ///< mission.lockstep: one tick gate for the fleet (LockstepGate)
   std::string domain = "sil";         ///< mission.domain
   std::vector<VehicleSpec> vehicles;  ///< in order of first appearance
   std::vector<std::pair<std::string, std::string>> inputs;  ///< input.NAME = spec, in file order

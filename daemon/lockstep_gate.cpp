@@ -1,0 +1,128 @@
+#include "daemon/lockstep_gate.h"
+
+#include <linux/futex.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <cstring>
+#include <ctime>
+#include <string>
+#include <utility>
+
+namespace flotilla::daemon {
+
+// The layout in the memfd. Shared futexes (not FUTEX_PRIVATE: the waiters are other processes), so not
+// std::atomic::wait, which libstdc++ implements with private futexes.
+struct LockstepGate::Shared {
+  uint32_t magic;
+  uint32_t parties;
+  uint64_t tick_limit;
+  std::atomic<uint32_t> arrived;   // parties arrived for the next opening
+  std::atomic<uint32_t> openings;  // the futex word
+};
+
+namespace {
+
+constexpr uint32_t kMagic = 0x464c4b53;  // "FLKS"
+static_assert(std::atomic<uint32_t>::is_always_lock_free);
+
+void futex_wake_all(std::atomic<uint32_t>* word) {
+  ::syscall(SYS_futex, reinterpret_cast<uint32_t*>(word), FUTEX_WAKE, INT_MAX, nullptr, nullptr, 0);
+}
+
+void futex_wait(std::atomic<uint32_t>* word, uint32_t expected, int timeout_ms) {
+  const timespec timeout{timeout_ms / 1000, (timeout_ms % 1000) * 1'000'000L};
+  ::syscall(SYS_futex, reinterpret_cast<uint32_t*>(word), FUTEX_WAIT, expected, &timeout, nullptr, 0);
+}
+
+Status map_shared(int fd, LockstepGate::Shared*& out) {
+  void* p = ::mmap(nullptr, sizeof(LockstepGate::Shared), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  if (p == MAP_FAILED) return Status::error(std::string("lockstep gate: mmap: ") + std::strerror(errno));
+  out = static_cast<LockstepGate::Shared*>(p);
+  return Status();
+}
+
+}  // namespace
+
+Status LockstepGate::create(uint32_t parties, uint64_t tick_limit, UniqueFd& fd) {
+  if (parties == 0) return Status::error("lockstep gate: no parties");
+  UniqueFd made(static_cast<int>(::syscall(SYS_memfd_create, "flotilla-lockstep", MFD_CLOEXEC)));
+  if (!made) return Status::error(std::string("lockstep gate: memfd_create: ") + std::strerror(errno));
+  if (::ftruncate(made.get(), sizeof(Shared)) != 0) {
+    return Status::error(std::string("lockstep gate: ftruncate: ") + std::strerror(errno));
+  }
+  Shared* s = nullptr;
+  if (Status st = map_shared(made.get(), s); !st.ok()) return st;
+  s->parties = parties;
+  s->tick_limit = tick_limit;
+  s->arrived.store(0);
+  s->openings.store(0);
+  s->magic = kMagic;
+  ::munmap(s, sizeof(Shared));
+  fd = std::move(made);
+  return Status();
+}
+
+Status LockstepGate::attach(int fd, LockstepGate& out) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    return Status::error("lockstep gate: fd " + std::to_string(fd) + ": " + std::strerror(errno));
+  }
+  if (st.st_size != static_cast<off_t>(sizeof(Shared))) {
+    return Status::error("lockstep gate: fd " + std::to_string(fd) + " is not a gate (size " +
+                         std::to_string(st.st_size) + ")");
+  }
+  Shared* s = nullptr;
+  if (Status r = map_shared(fd, s); !r.ok()) return r;
+  if (s->magic != kMagic || s->parties == 0) {
+    ::munmap(s, sizeof(Shared));
+    return Status::error("lockstep gate: fd " + std::to_string(fd) + " is not a gate (bad magic)");
+  }
+  out = LockstepGate();
+  out.shared_ = s;
+  return Status();
+}
+
+LockstepGate::LockstepGate(LockstepGate&& other) noexcept
+    : shared_(std::exchange(other.shared_, nullptr)), ticket_(other.ticket_) {}
+
+LockstepGate& LockstepGate::operator=(LockstepGate&& other) noexcept {
+  if (this != &other) {
+    if (shared_ != nullptr) ::munmap(shared_, sizeof(Shared));
+    shared_ = std::exchange(other.shared_, nullptr);
+    ticket_ = other.ticket_;
+  }
+  return *this;
+}
+
+LockstepGate::~LockstepGate() {
+  if (shared_ != nullptr) ::munmap(shared_, sizeof(Shared));
+}
+
+void LockstepGate::arrive() {
+  ticket_ = shared_->openings.load();
+  if (shared_->arrived.fetch_add(1) + 1 != shared_->parties) return;
+  // The last to arrive opens, unless the limit is reached (then the fleet waits until it is stopped).
+  // Nobody can arrive again before the opening, so resetting the count first is safe.
+  if (shared_->tick_limit != 0 && ticket_ >= shared_->tick_limit) return;
+  shared_->arrived.store(0);
+  shared_->openings.fetch_add(1);
+  futex_wake_all(&shared_->openings);
+}
+
+bool LockstepGate::wait(int timeout_ms) {
+  if (shared_->openings.load() != ticket_) return true;
+  futex_wait(&shared_->openings, ticket_, timeout_ms);
+  return shared_->openings.load() != ticket_;
+}
+
+uint64_t LockstepGate::openings() const {
+  return shared_ == nullptr ? 0 : shared_->openings.load();
+}
+
+}  // namespace flotilla::daemon

@@ -1,0 +1,143 @@
+#include "daemon/lockstep_gate.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+#include "daemon/loop_timer.h"
+
+namespace flotilla::daemon {
+namespace {
+
+// Tests that three lock-stepped loops never run more than one tick apart, stop together at the gate's tick
+// limit, and keep virtual time at tick / hz whatever each tick costs.
+TEST(LockstepGate, LoopsAdvanceTogetherUpToTheLimit) {
+  constexpr uint32_t kParties = 3;
+  constexpr uint64_t kLimit = 200;
+  UniqueFd fd;
+  ASSERT_TRUE(LockstepGate::create(kParties, kLimit, fd).ok());
+  std::atomic<int64_t> ticks[kParties] = {};
+  std::atomic<bool> apart{false}, stop{false};
+  std::vector<double> final_time(kParties);
+  std::vector<std::thread> loops;
+  for (uint32_t i = 0; i < kParties; ++i) {
+    loops.emplace_back([&, i] {
+      LockstepGate gate;
+      ASSERT_TRUE(LockstepGate::attach(fd.get(), gate).ok());
+      LoopTimer timer(10, 1000);  // 0.1 ms per tick: the slow member is always late
+      timer.lock_step(&gate);
+      timer.start();
+      while (!stop.load()) {
+        if (!timer.wait()) continue;
+        const int64_t mine = ticks[i].fetch_add(1) + 1;
+        for (const auto& other : ticks) {
+          if (std::abs(other.load() - mine) > 1) apart = true;
+        }
+        if (i == 1) ::usleep(200);  // one slow member sets the pace
+        final_time[i] = timer.now_s();
+      }
+      EXPECT_EQ(timer.stats().overruns, 0u);
+    });
+  }
+  for (int waited = 0; waited < 1000; ++waited) {
+    bool all = true;
+    for (const auto& t : ticks) all = all && t.load() == static_cast<int64_t>(kLimit);
+    if (all) break;
+    ::usleep(10000);
+  }
+  ::usleep(100000);  // the limit holds: nobody gets further
+  stop = true;
+  for (std::thread& t : loops) t.join();
+  EXPECT_FALSE(apart.load());
+  for (uint32_t i = 0; i < kParties; ++i) {
+    EXPECT_EQ(ticks[i].load(), static_cast<int64_t>(kLimit));
+    EXPECT_NEAR(final_time[i], static_cast<double>(kLimit - 1) / 10.0, 1e-9);
+  }
+}
+
+// Tests that a lock-stepped loop still keeps to time_scale when nobody is late: 10 ticks at 100 Hz real time
+// take at least 90 ms.
+TEST(LockstepGate, PacedByTimeScaleWhenOnTime) {
+  UniqueFd fd;
+  ASSERT_TRUE(LockstepGate::create(1, 0, fd).ok());
+  LockstepGate gate;
+  ASSERT_TRUE(LockstepGate::attach(fd.get(), gate).ok());
+  LoopTimer timer(100, 1);
+  timer.lock_step(&gate);
+  const auto t0 = std::chrono::steady_clock::now();
+  timer.start();
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(timer.wait());
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(90));
+  EXPECT_NEAR(timer.now_s(), 0.09, 1e-9);
+  EXPECT_EQ(timer.stats().skipped, 0u);
+}
+
+// Tests that the gate works across processes (it is a shared futex, not a private one): a forked child and
+// the parent each run 50 ticks through one gate.
+TEST(LockstepGate, WorksAcrossProcesses) {
+  UniqueFd fd;
+  ASSERT_TRUE(LockstepGate::create(2, 50, fd).ok());
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    LockstepGate gate;
+    if (!LockstepGate::attach(fd.get(), gate).ok()) ::_exit(2);
+    for (int i = 0; i < 50; ++i) {
+      gate.arrive();
+      for (int polls = 0; !gate.wait(50); ++polls) {
+        if (polls > 100) ::_exit(3);
+      }
+    }
+    ::_exit(0);
+  }
+  LockstepGate gate;
+  ASSERT_TRUE(LockstepGate::attach(fd.get(), gate).ok());
+  for (int i = 0; i < 50; ++i) {
+    gate.arrive();
+    int polls = 0;
+    while (!gate.wait(50)) ASSERT_LT(++polls, 100) << "tick " << i;
+  }
+  EXPECT_EQ(gate.openings(), 50u);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
+// Tests that a party waits while others have not arrived, and that wait() gives up after its timeout.
+TEST(LockstepGate, WaitsForEveryParty) {
+  UniqueFd fd;
+  ASSERT_TRUE(LockstepGate::create(2, 0, fd).ok());
+  LockstepGate a, b;
+  ASSERT_TRUE(LockstepGate::attach(fd.get(), a).ok());
+  ASSERT_TRUE(LockstepGate::attach(fd.get(), b).ok());
+  a.arrive();
+  EXPECT_FALSE(a.wait(10));
+  b.arrive();
+  EXPECT_TRUE(a.wait(10));
+  EXPECT_TRUE(b.wait(10));
+  EXPECT_EQ(a.openings(), 1u);
+}
+
+// Tests that anything but a gate is refused with a reason naming the fd.
+TEST(LockstepGate, AttachRefusesWhatIsNotAGate) {
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  LockstepGate gate;
+  Status s = LockstepGate::attach(pipe_fds[0], gate);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("fd " + std::to_string(pipe_fds[0])), std::string::npos) << s.message();
+  ::close(pipe_fds[0]);
+  ::close(pipe_fds[1]);
+  EXPECT_FALSE(LockstepGate::attach(1000, gate).ok());  // not open
+  UniqueFd none;
+  EXPECT_FALSE(LockstepGate::create(0, 0, none).ok());
+}
+
+}  // namespace
+}  // namespace flotilla::daemon
