@@ -1,10 +1,10 @@
 // Macro benchmark of `flotilla verify`'s engine: trials per second of a campaign of a 6-vehicle, 300 s
-// scenario with N trials in parallel, the CPU time per trial (harness and daemons), the loop overrun fraction
-// (a loaded machine runs different missions: keep it small), and the harness's resident set size before, at
-// trial 100, half way and after (it must stay flat: no leak per trial). Prints trials_per_s=<N>
-// cpu_s_per_trial=<N> overrun_fraction=<N> rss_before_kb=<N> rss_at_100_kb=<N> rss_mid_kb=<N>
-// rss_after_kb=<N>. For the memory check over 10,000 trials use a short scenario, e.g.
-// bench_campaign tests/verify_campaign/tiny-guard.conf --trials 10000 --jobs 4 --time-scale 200.
+// scenario with N trials in parallel, the CPU time per trial (harness and daemons), the loop overrun
+// fraction (0 in lockstep, the default; without it a loaded machine skips ticks and runs other missions),
+// and the harness's resident set size before, at trial 100, half way and after (it must stay flat: no leak
+// per trial). Prints trials_per_s=<N> cpu_s_per_trial=<N> overrun_fraction=<N> rss_before_kb=<N>
+// rss_at_100_kb=<N> rss_mid_kb=<N> rss_after_kb=<N>. For the memory check over 10,000 trials use a short
+// scenario, e.g. bench_campaign tests/verify_campaign/tiny-guard.conf --trials 10000 --jobs 4.
 // Usage: bench_campaign [SCENARIO] [--trials N] [--jobs N] [--time-scale X] [--flotillad PATH]
 #include <sys/resource.h>
 #include <unistd.h>
@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
   using namespace flotilla::verify;
   using flotilla::Status;
   std::string scenario_path = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/paparazzi-line.conf";
-  std::string flotillad = self_dir() + "/flotillad", time_scale = "300";
-  uint64_t trials = 24, jobs = 3;
+  std::string flotillad = self_dir() + "/flotillad", time_scale = "1000";
+  uint64_t trials = 24, jobs = 2;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--trials" && i + 1 < argc) {
