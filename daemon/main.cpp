@@ -11,6 +11,7 @@
 #include "daemon/config.h"
 #include "daemon/config_help.h"
 #include "daemon/daemon.h"
+#include "daemon/platform_factory.h"
 
 namespace {
 
@@ -86,6 +87,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (check_only) {
+    // What the key table cannot check alone: the hal's settings and the start algorithm with its args,
+    // built by the same factories the daemon starts with (no device is opened).
+    std::unique_ptr<flotilla::hal::Platform> platform;
+    if (flotilla::Status s = flotilla::daemon::make_platform(config, platform); !s.ok())
+      errors.push_back(s.message());
+    flotilla::algorithms::AlgorithmArgs args;
+    for (auto& [k, v] : config.with_prefix("algorithm.args.")) args.emplace(k, v);
+    std::unique_ptr<flotilla::algorithms::Algorithm> algorithm;
+    if (flotilla::Status s = flotilla::algorithms::make_algorithm(config.text("algorithm"), args, algorithm);
+        !s.ok())
+      errors.push_back("algorithm: " + s.message());
+    for (const std::string& e : errors) std::fprintf(stderr, "flotillad: %s\n", e.c_str());
+    if (!errors.empty()) return 2;
     std::printf("%s: ok\n", config_path.c_str());
     return 0;
   }

@@ -154,6 +154,20 @@ TEST(DaemonConfig, BadConfigExitsTwo) {
   EXPECT_EQ(check.wait(5000), 2);
 }
 
+// Tests that --check-config also builds the start algorithm and the hal, as a start would: each bad one is a
+// line naming it and exit code 2.
+TEST(DaemonConfig, CheckConfigBuildsAlgorithmAndHal) {
+  const std::string dir = make_temp_dir();
+  const std::string conf = dir + "/d.conf";
+  std::ofstream(conf) << "algorithm = teleport\nhal = platypus\n";
+  Process p({FLOTILLAD_PATH, "--check-config", conf}, dir + "/log");
+  EXPECT_EQ(p.wait(5000), 2);
+  EXPECT_NE(p.log().find("flotillad: algorithm: unknown algorithm \"teleport\""), std::string::npos)
+      << p.log();
+  EXPECT_NE(p.log().find("flotillad: hal=platypus: frame.origin must be set"), std::string::npos) << p.log();
+  EXPECT_EQ(p.log().find(": ok"), std::string::npos) << p.log();
+}
+
 // Tests that loop.epoch_fd waits for tick 0's time on the fd: a line that is not a time exits 1 naming the
 // key, and a valid (past) epoch starts the loop, which then stops cleanly on SIGTERM.
 TEST(DaemonStartHandshake, EpochFdNeedsATimeAndThenRuns) {
