@@ -1,11 +1,15 @@
 // Feeds arbitrary datagrams through the full gossip receive path (GossipReceiver::handle_datagram, no
-// sockets). The first byte picks the receiver: even = unauthenticated, odd = keyed. Invariants: a rejected
-// datagram changes nothing in the KB, and no local key ever enters it.
+// sockets). The first byte picks the receiver: even = unauthenticated, odd = keyed; for the keyed one, bit 1
+// set means the fuzzer's bytes get a valid MAC appended (all-zero key), so the records behind the MAC check
+// are explored too. Invariants: a rejected datagram changes nothing in the KB, and no local key ever enters
+// it.
 #include <cstdint>
 #include <cstdlib>
 #include <span>
+#include <vector>
 
 #include "kb/gossip_receiver.h"
+#include "kb/gossip_wire.h"
 
 namespace {
 
@@ -29,7 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   GossipReceiver& rx = use_key ? r.keyed : r.plain;
   const uint64_t clock_before = kb.clock();
   const size_t size_before = kb.size();
-  const DatagramVerdict v = rx.handle_datagram(std::span<const uint8_t>(data + 1, size - 1));
+  std::vector<uint8_t> datagram(data + 1, data + size);
+  if (use_key && (data[0] & 2) != 0) append_mac(datagram, GossipKey{});  // signed: past the MAC check
+  const DatagramVerdict v = rx.handle_datagram(datagram);
   if (v != DatagramVerdict::kAccepted && (kb.clock() != clock_before || kb.size() != size_before))
     std::abort();
   if (kb.size() != size_before && !kb.records(".").empty()) std::abort();
