@@ -12,6 +12,7 @@ add_library(flotilla_daemon STATIC
   log.cpp
   lockstep_gate.cpp
   loop_timer.cpp
+  startup_check.cpp
   platform_factory.cpp
   recorder.cpp
   retrying_platform.cpp

@@ -97,7 +97,13 @@ Status Config::set(std::string_view key, std::string_view value) {
 
 void Config::parse(std::string_view text, std::string_view where, std::vector<std::string>& errors) {
   parse_key_value_text(
-      text, where, [this](std::string_view key, std::string_view value) { return set(key, value); }, errors);
+      text, where,
+      [this](std::string_view key, std::string_view value, std::string_view line) {
+        Status s = set(key, value);
+        if (s.ok()) origins_.insert_or_assign(std::string(key), std::string(line));
+        return s;
+      },
+      errors);
 }
 
 void Config::parse_file(const std::string& path, std::vector<std::string>& errors) {
@@ -107,6 +113,11 @@ void Config::parse_file(const std::string& path, std::vector<std::string>& error
     return;
   }
   parse(text, path, errors);
+}
+
+std::string Config::origin(std::string_view key) const {
+  if (auto it = origins_.find(key); it != origins_.end()) return it->second;
+  return values_.contains(key) ? "--set" : "default";
 }
 
 std::string Config::text(std::string_view key) const {

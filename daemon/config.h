@@ -35,11 +35,15 @@ class Config {
   /// Explicitly set keys starting with `prefix`, with the prefix removed (e.g. "algorithm.args.").
   std::map<std::string, std::string> with_prefix(std::string_view prefix) const;
 
+  /// Where `key` was last set: "FILE:LINE" from parse(), "--set" (a direct set()), or "default".
+  std::string origin(std::string_view key) const;
+
   /// Every explicitly set key.
   const std::map<std::string, std::string, std::less<>>& values() const { return values_; }
 
  private:
   std::map<std::string, std::string, std::less<>> values_;
+  std::map<std::string, std::string, std::less<>> origins_;  // key -> "FILE:LINE" of its last parse()
 };
 
 /// Checks `value` against `key`'s type and bounds; returns an empty string if valid, else the reason.

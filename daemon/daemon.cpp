@@ -14,6 +14,7 @@
 #include "algorithms/algorithm_factory.h"
 #include "daemon/log.h"
 #include "daemon/platform_factory.h"
+#include "daemon/startup_check.h"
 #include "kb/snapshot.h"
 
 namespace flotilla::daemon {
@@ -23,40 +24,6 @@ double wall_s() {
   timespec t{};
   clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
-Status transport_config_from(const Config& c, const std::string& agent_id, kb::TransportConfig& t) {
-  const std::string mode = c.text("transport.mode");
-  t.mode = mode == "broadcast"   ? kb::TransportMode::kBroadcast
-           : mode == "multicast" ? kb::TransportMode::kMulticast
-                                 : kb::TransportMode::kUnicast;
-  t.agent_id = agent_id;
-  t.domain = c.text("fleet.domain");
-  t.bind_host = c.text("transport.bind");
-  t.port = static_cast<uint16_t>(c.integer("transport.port"));
-  for (const std::string& peer : c.list("transport.peers")) {
-    kb::Endpoint e;
-    if (Status s = kb::parse_endpoint(peer, e); !s.ok())
-      return Status::error("transport.peers: " + s.message());
-    t.peers.push_back(e);
-  }
-  if (Status s = kb::parse_endpoint(c.text("transport.broadcast"), t.broadcast); !s.ok()) {
-    return Status::error("transport.broadcast: " + s.message());
-  }
-  if (Status s = kb::parse_endpoint(c.text("transport.group"), t.group); !s.ok()) {
-    return Status::error("transport.group: " + s.message());
-  }
-  t.multicast_interface = c.text("transport.interface");
-  t.max_datagram = static_cast<size_t>(c.integer("transport.max_datagram"));
-  t.resync_s = c.real("transport.resync_s");
-  t.key_file = c.text("transport.key_file");
-  t.state_dir = c.text("state.dir");
-  t.drop_rate = c.real("transport.drop_rate");
-  t.duplicate_rate = c.real("transport.duplicate_rate");
-  t.delay_ms = c.real("transport.delay_ms");
-  t.fault_seed = kb::writer_id_for(agent_id);
-  t.receive_thread = c.text("transport.receive") != "loop";
-  return kb::validate_config(t);
 }
 
 // Reads one decimal CLOCK_MONOTONIC time in ns, ended by a newline or end of file, from `fd` (blocking).
@@ -162,7 +129,7 @@ Status Daemon::init() {
 
   if (config_.text("transport.mode") != "none") {
     kb::TransportConfig tc;
-    if (Status s = transport_config_from(config_, agent_id_, tc); !s.ok()) return s;
+    if (Status s = transport_config_from(config_, tc); !s.ok()) return s;
     if (Status s = kb::GossipTransport::create(*kb_, tc, transport_); !s.ok())
       return Status::error("transport: " + s.message());
     if (recorder_) {

@@ -22,13 +22,14 @@ void parse_key_value_text(std::string_view text, std::string_view where, const K
     std::string_view line = trim(text.substr(0, nl));
     text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
     if (line.empty() || line.front() == '#') continue;
-    const std::string prefix = std::string(where) + ":" + std::to_string(line_no) + ": ";
+    const std::string location = std::string(where) + ":" + std::to_string(line_no);
+    const std::string prefix = location + ": ";
     size_t eq = line.find('=');
     if (eq == std::string_view::npos) {
       errors.push_back(prefix + "expected key=value, got \"" + std::string(line) + "\"");
       continue;
     }
-    if (Status s = sink(trim(line.substr(0, eq)), trim(line.substr(eq + 1))); !s.ok()) {
+    if (Status s = sink(trim(line.substr(0, eq)), trim(line.substr(eq + 1)), location); !s.ok()) {
       errors.push_back(prefix + s.message());
     }
   }

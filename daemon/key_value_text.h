@@ -12,7 +12,8 @@
 namespace flotilla::daemon {
 
 /// Called for each key=value line; `where` is "FILE:LINE". Return an error to have it reported.
-using KeyValueSink = std::function<Status(std::string_view key, std::string_view value)>;
+using KeyValueSink =
+    std::function<Status(std::string_view key, std::string_view value, std::string_view where)>;
 
 /// Parses `text` line by line. Each bad line (no '=', or refused by `sink`) adds "WHERE:LINE: reason" to
 /// `errors`.

@@ -11,7 +11,7 @@
 #include "daemon/config.h"
 #include "daemon/config_help.h"
 #include "daemon/daemon.h"
-#include "daemon/platform_factory.h"
+#include "daemon/startup_check.h"
 
 namespace {
 
@@ -86,20 +86,11 @@ int main(int argc, char** argv) {
     for (const std::string& e : errors) std::fprintf(stderr, "flotillad: %s\n", e.c_str());
     return 2;
   }
+  // What the key table cannot check alone (hal settings, algorithm, addresses, key file), for both paths.
+  errors = flotilla::daemon::check_startup_config(config);
+  for (const std::string& e : errors) std::fprintf(stderr, "flotillad: %s\n", e.c_str());
+  if (!errors.empty()) return 2;
   if (check_only) {
-    // What the key table cannot check alone: the hal's settings and the start algorithm with its args,
-    // built by the same factories the daemon starts with (no device is opened).
-    std::unique_ptr<flotilla::hal::Platform> platform;
-    if (flotilla::Status s = flotilla::daemon::make_platform(config, platform); !s.ok())
-      errors.push_back(s.message());
-    flotilla::algorithms::AlgorithmArgs args;
-    for (auto& [k, v] : config.with_prefix("algorithm.args.")) args.emplace(k, v);
-    std::unique_ptr<flotilla::algorithms::Algorithm> algorithm;
-    if (flotilla::Status s = flotilla::algorithms::make_algorithm(config.text("algorithm"), args, algorithm);
-        !s.ok())
-      errors.push_back("algorithm: " + s.message());
-    for (const std::string& e : errors) std::fprintf(stderr, "flotillad: %s\n", e.c_str());
-    if (!errors.empty()) return 2;
     std::printf("%s: ok\n", config_path.c_str());
     return 0;
   }
@@ -116,8 +107,7 @@ int main(int argc, char** argv) {
   if (flotilla::Status s = flotilla::daemon::Daemon::create(config, config_path, sets, g_flags, daemon);
       !s.ok()) {
     std::fprintf(stderr, "flotillad: %s\n", s.message().c_str());
-    const bool config_error = s.message().starts_with("algorithm:") || s.message().starts_with("hal");
-    return config_error ? 2 : 1;
+    return 1;  // the configuration was checked above: this is the machine (a port taken, a full disk)
   }
   return daemon->run();
 }

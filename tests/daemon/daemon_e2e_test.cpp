@@ -162,10 +162,38 @@ TEST(DaemonConfig, CheckConfigBuildsAlgorithmAndHal) {
   std::ofstream(conf) << "algorithm = teleport\nhal = platypus\n";
   Process p({FLOTILLAD_PATH, "--check-config", conf}, dir + "/log");
   EXPECT_EQ(p.wait(5000), 2);
-  EXPECT_NE(p.log().find("flotillad: algorithm: unknown algorithm \"teleport\""), std::string::npos)
+  EXPECT_NE(p.log().find("flotillad: " + conf + ":1: algorithm: unknown algorithm \"teleport\""),
+            std::string::npos)
       << p.log();
-  EXPECT_NE(p.log().find("flotillad: hal=platypus: frame.origin must be set"), std::string::npos) << p.log();
+  EXPECT_NE(p.log().find("flotillad: " + conf + ":2: hal=platypus: frame.origin must be set"),
+            std::string::npos)
+      << p.log();
   EXPECT_EQ(p.log().find(": ok"), std::string::npos) << p.log();
+}
+
+// Tests that settings only the transport or the shell can judge (a peer that is not host:port, a group that
+// is not multicast, a missing key file, a shell address that is a name) are configuration errors too: a
+// start exits 2 before anything starts, one line each naming file, line and key.
+TEST(DaemonConfig, TransportAndShellSettingsAreCheckedBeforeStart) {
+  const std::string dir = make_temp_dir();
+  const std::string conf = dir + "/d.conf";
+  std::ofstream(conf) << "hal = null\ntransport.peers = foo\nshell.bind = localhost\n"
+                      << "transport.key_file = " << dir << "/missing.key\n";
+  Process p({FLOTILLAD_PATH, "--config", conf}, dir + "/log");
+  EXPECT_EQ(p.wait(5000), 2);
+  EXPECT_NE(p.log().find(conf + ":2: transport.peers:"), std::string::npos) << p.log();
+  EXPECT_NE(p.log().find(conf + ":3: shell.bind: \"localhost\" is not a numeric IPv4 address"),
+            std::string::npos)
+      << p.log();
+  EXPECT_NE(p.log().find(conf + ":4: transport.key_file:"), std::string::npos) << p.log();
+  EXPECT_EQ(p.log().find("shell on"), std::string::npos) << "nothing may start: " << p.log();
+
+  std::ofstream(conf) << "transport.mode = multicast\ntransport.group = 127.0.0.1:7000\n";
+  Process q({FLOTILLAD_PATH, "--check-config", conf}, dir + "/log2");
+  EXPECT_EQ(q.wait(5000), 2);
+  EXPECT_NE(q.log().find(conf + ":2: transport.group: 127.0.0.1 is not a multicast address"),
+            std::string::npos)
+      << q.log();
 }
 
 // Tests that loop.epoch_fd waits for tick 0's time on the fd: a line that is not a time exits 1 naming the

@@ -159,7 +159,9 @@ void parse_scenario(const std::string& text, const std::string& where, Scenario&
   Builder b{out, {}};
   daemon::parse_key_value_text(
       text, where,
-      [&](std::string_view k, std::string_view v) { return set_scenario_key(out, b.defaults, k, v); },
+      [&](std::string_view k, std::string_view v, std::string_view) {
+        return set_scenario_key(out, b.defaults, k, v);
+      },
       errors);
   b.finish();
 }
