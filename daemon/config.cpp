@@ -117,7 +117,7 @@ void Config::parse_file(const std::string& path, std::vector<std::string>& error
 
 std::string Config::origin(std::string_view key) const {
   if (auto it = origins_.find(key); it != origins_.end()) return it->second;
-  return values_.contains(key) ? "--set" : "default";
+  return "";
 }
 
 std::string Config::text(std::string_view key) const {

@@ -35,7 +35,8 @@ class Config {
   /// Explicitly set keys starting with `prefix`, with the prefix removed (e.g. "algorithm.args.").
   std::map<std::string, std::string> with_prefix(std::string_view prefix) const;
 
-  /// Where `key` was last set: "FILE:LINE" from parse(), "--set" (a direct set()), or "default".
+  /// Where `key` was last set by parse(): "FILE:LINE" (flotillad's --set options read as "--set:1"); empty
+  /// for a default or a direct set().
   std::string origin(std::string_view key) const;
 
   /// Every explicitly set key.

@@ -21,15 +21,15 @@ namespace flotilla::daemon {
 struct LockstepGate::Shared {
   uint32_t magic;
   uint32_t parties;
-  uint64_t tick_limit;
-  std::atomic<uint32_t> arrived;   // parties arrived for the next opening
-  std::atomic<uint32_t> openings;  // the futex word
+  std::atomic<uint64_t> tick_limit;  // 0 = none
+  std::atomic<uint32_t> arrived;     // parties arrived for the next opening
+  std::atomic<uint32_t> openings;    // the futex word
 };
 
 namespace {
 
 constexpr uint32_t kMagic = 0x464c4b53;  // "FLKS"
-static_assert(std::atomic<uint32_t>::is_always_lock_free);
+static_assert(std::atomic<uint32_t>::is_always_lock_free && std::atomic<uint64_t>::is_always_lock_free);
 
 void futex_wake_all(std::atomic<uint32_t>* word) {
   ::syscall(SYS_futex, reinterpret_cast<uint32_t*>(word), FUTEX_WAKE, INT_MAX, nullptr, nullptr, 0);
@@ -59,7 +59,7 @@ Status LockstepGate::create(uint32_t parties, uint64_t tick_limit, UniqueFd& fd)
   Shared* s = nullptr;
   if (Status st = map_shared(made.get(), s); !st.ok()) return st;
   s->parties = parties;
-  s->tick_limit = tick_limit;
+  s->tick_limit.store(tick_limit);
   s->arrived.store(0);
   s->openings.store(0);
   s->magic = kMagic;
@@ -106,11 +106,22 @@ LockstepGate::~LockstepGate() {
 
 void LockstepGate::arrive() {
   ticket_ = shared_->openings.load();
-  if (shared_->arrived.fetch_add(1) + 1 != shared_->parties) return;
-  // The last to arrive opens, unless the limit is reached (then the fleet waits until it is stopped).
-  // Nobody can arrive again before the opening, so resetting the count first is safe.
-  if (shared_->tick_limit != 0 && ticket_ >= shared_->tick_limit) return;
-  shared_->arrived.store(0);
+  if (shared_->arrived.fetch_add(1) + 1 == shared_->parties) try_open();
+}
+
+void LockstepGate::set_tick_limit(uint64_t tick_limit) {
+  shared_->tick_limit.store(tick_limit);
+  try_open();  // the fleet may be waiting at the old limit
+}
+
+void LockstepGate::try_open() {
+  // The last to arrive opens, unless the limit is reached: then whoever raises the limit does. The count
+  // goes from "all here" to 0 once, so of two openers only one opens; nobody can arrive again before the
+  // opening, so resetting the count first is safe.
+  const uint64_t limit = shared_->tick_limit.load();
+  if (limit != 0 && shared_->openings.load() >= limit) return;
+  uint32_t all = shared_->parties;
+  if (!shared_->arrived.compare_exchange_strong(all, 0)) return;
   shared_->openings.fetch_add(1);
   futex_wake_all(&shared_->openings);
 }

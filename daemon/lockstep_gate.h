@@ -37,9 +37,15 @@ class LockstepGate {
   /// Openings so far (= ticks the fleet has started).
   uint64_t openings() const;
 
+  /// Moves the limit on openings (0 = none), e.g. so that the fleet never runs far ahead of an observer who
+  /// reads what it sends. Raising it lets a fleet waiting at the old limit go on.
+  void set_tick_limit(uint64_t tick_limit);
+
   struct Shared;
 
  private:
+  void try_open();
+
   Shared* shared_ = nullptr;
   uint32_t ticket_ = 0;  // the opening count seen at arrive(): open once it moves on
 };

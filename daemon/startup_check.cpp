@@ -28,11 +28,17 @@ const std::map<std::string, std::string, std::less<>> kTransportKeys = {
     {"delay_ms", "transport.delay_ms"},
 };
 
+// "FILE:LINE: " of the key's setting, or nothing when it has no place (a default, a direct Config::set).
+std::string where(const Config& config, std::string_view key) {
+  const std::string origin = config.origin(key);
+  return origin.empty() ? std::string() : origin + ": ";
+}
+
 // "key: reason" becomes "WHERE: key: reason" when the message starts with a config key.
 std::string located(const Config& config, const std::string& message) {
   const std::string key = message.substr(0, message.find_first_of(":="));  // "hal=sim: ..." is the hal key
   if (find_config_key(key) == nullptr && !key.starts_with("algorithm.args.")) return message;
-  return config.origin(key) + ": " + message;
+  return where(config, key) + message;
 }
 
 }  // namespace
@@ -86,7 +92,7 @@ std::vector<std::string> check_startup_config(const Config& config) {
   for (auto& [k, v] : config.with_prefix("algorithm.args.")) args.emplace(k, v);
   std::unique_ptr<algorithms::Algorithm> algorithm;
   if (Status s = algorithms::make_algorithm(config.text("algorithm"), args, algorithm); !s.ok())
-    errors.push_back(config.origin("algorithm") + ": algorithm: " + s.message());
+    errors.push_back(where(config, "algorithm") + "algorithm: " + s.message());
 
   if (config.text("transport.mode") != "none") {
     kb::TransportConfig t;
@@ -96,13 +102,13 @@ std::vector<std::string> check_startup_config(const Config& config) {
   if (const std::string path = config.text("transport.key_file"); !path.empty()) {
     kb::GossipKey key;
     if (Status s = kb::load_key_file(path, key); !s.ok())
-      errors.push_back(config.origin("transport.key_file") + ": transport.key_file: " + s.message());
+      errors.push_back(where(config, "transport.key_file") + "transport.key_file: " + s.message());
   }
   if (config.boolean("shell.enabled")) {
     in_addr addr{};
     const std::string bind = config.text("shell.bind");
     if (::inet_pton(AF_INET, bind.c_str(), &addr) != 1)
-      errors.push_back(config.origin("shell.bind") + ": shell.bind: \"" + bind +
+      errors.push_back(where(config, "shell.bind") + "shell.bind: \"" + bind +
                        "\" is not a numeric IPv4 address");
   }
   return errors;

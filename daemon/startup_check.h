@@ -12,7 +12,8 @@
 
 namespace flotilla::daemon {
 
-/// One message per problem, "WHERE: key: reason" (WHERE = Config::origin of the key); empty when all is well.
+/// One message per problem, "FILE:LINE: key: reason" (Config::origin; no place for keys set otherwise);
+/// empty when all is well.
 /// Builds the platform and the algorithm as the daemon would, without opening any device.
 std::vector<std::string> check_startup_config(const Config& config);
 

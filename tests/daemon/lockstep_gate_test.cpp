@@ -124,6 +124,31 @@ TEST(LockstepGate, WaitsForEveryParty) {
   EXPECT_EQ(a.openings(), 1u);
 }
 
+// Tests that a fleet waiting at the limit goes on when the limit is raised (the launcher's flow control),
+// and stops again at the new one.
+TEST(LockstepGate, RaisingTheLimitReleasesAWaitingFleet) {
+  UniqueFd fd;
+  ASSERT_TRUE(LockstepGate::create(2, 3, fd).ok());
+  LockstepGate a, b, observer;
+  ASSERT_TRUE(LockstepGate::attach(fd.get(), a).ok());
+  ASSERT_TRUE(LockstepGate::attach(fd.get(), b).ok());
+  ASSERT_TRUE(LockstepGate::attach(fd.get(), observer).ok());
+  auto tick = [&] {
+    a.arrive();
+    b.arrive();
+    return a.wait(10) && b.wait(10);
+  };
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(tick()) << i;
+  EXPECT_FALSE(tick());  // at the limit: both arrived, nobody opens
+  observer.set_tick_limit(5);
+  EXPECT_TRUE(a.wait(10));  // the raise opened the pending tick
+  EXPECT_TRUE(b.wait(10));
+  EXPECT_EQ(observer.openings(), 4u);
+  EXPECT_TRUE(tick());
+  EXPECT_FALSE(tick());
+  EXPECT_EQ(observer.openings(), 5u);
+}
+
 // Tests that anything but a gate is refused with a reason naming the fd.
 TEST(LockstepGate, AttachRefusesWhatIsNotAGate) {
   int pipe_fds[2];

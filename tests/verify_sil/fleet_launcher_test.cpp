@@ -118,6 +118,21 @@ TEST(FleetLauncher, LockstepNeedsOneLoopRate) {
   cleanup(dir);
 }
 
+// Tests that what only a daemon start would find is found before launching: an unknown algorithm, an
+// impossible sim setting, and (lockstep) two loop rates, one line each naming the vehicle.
+TEST(FleetLauncher, CheckFleetConfigFindsWhatADaemonWouldRefuse) {
+  const Scenario s = mini_scenario();
+  std::vector<ResolvedVehicle> vehicles = resolve(s);
+  EXPECT_TRUE(check_fleet_config(s, vehicles).empty());
+  vehicles[1].settings["algorithm"] = "teleport";
+  vehicles[2].settings["loop.hz"] = "20";
+  const std::vector<std::string> errors = check_fleet_config(s, vehicles);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].find("vehicle cam: algorithm: unknown algorithm \"teleport\""), std::string::npos)
+      << errors[0];
+  EXPECT_NE(errors[1].find("same loop.hz"), std::string::npos) << errors[1];
+}
+
 // Tests that a launch whose daemon lost its port ("Address already in use", another process bound it
 // between allocation and bind) is retried with fresh ports, and the mission then runs.
 TEST(FleetLauncher, RetriesALaunchWhenADaemonLostItsPort) {

@@ -15,6 +15,8 @@
 #include "verify/campaign/progress_line.h"
 #include "verify/campaign/shard_merge.h"
 #include "verify/cli/sil_command.h"
+#include "verify/sil/fleet_launcher.h"
+#include "verify/sil/trial_setup.h"
 
 namespace flotilla::verify {
 namespace {
@@ -181,6 +183,18 @@ int run_verify_command(const std::vector<std::string>& args) {
   if (::access(flotillad.c_str(), X_OK) != 0) {
     std::fprintf(stderr, "flotilla verify: --flotillad: %s is not an executable\n", flotillad.c_str());
     return 2;
+  }
+  {
+    // What only a daemon start would find (an unknown algorithm, impossible sim settings), on trial 0's
+    // inputs, before any trial runs: otherwise every trial would be an error.
+    TrialInputs inputs;
+    std::vector<ResolvedVehicle> vehicles;
+    Status s = draw_trial_inputs(config.scenario, seed, 0, inputs);
+    if (s.ok()) s = resolve_vehicles(config.scenario, inputs, vehicles);
+    if (s.ok()) errors = check_fleet_config(config.scenario, vehicles);
+    if (!s.ok()) errors.push_back(s.message());
+    for (const std::string& e : errors) std::fprintf(stderr, "flotilla verify: %s\n", e.c_str());
+    if (!errors.empty()) return 2;
   }
   config.params.seed = seed;
   config.params.rule = rule.value().describe();

@@ -136,13 +136,16 @@ int run_sil_command(const std::vector<std::string>& args) {
     if (Status s = resolve_vehicles(scenario, inputs, vehicles); !s.ok())
       errors.push_back(scenario_path + ": " + s.message());
   }
+  if (errors.empty()) errors = check_fleet_config(scenario, vehicles);
   if (!errors.empty()) {
     for (const std::string& e : errors) std::fprintf(stderr, "flotilla sil: %s\n", e.c_str());
     return 2;
   }
-  if (out_dir.empty()) out_dir = "out/sil/" + scenario.name;
-  ::mkdir("out", 0755);
-  ::mkdir("out/sil", 0755);
+  if (out_dir.empty()) {
+    out_dir = "out/sil/" + scenario.name;
+    ::mkdir("out", 0755);
+    ::mkdir("out/sil", 0755);
+  }
 
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
@@ -155,7 +158,7 @@ int run_sil_command(const std::vector<std::string>& args) {
     return 1;
   }
   std::string text = summary_text(scenario, inputs, result);
-  if (record && result.ok) {
+  if (record) {  // after Ctrl-C or a crash too: what was recorded up to there
     size_t rows = 0;
     if (Status s = merge_recording(out_dir, vehicles, &rows); s.ok()) {
       text += "recording=" + out_dir + "/poses.csv (" + std::to_string(rows) + " rows)\n";

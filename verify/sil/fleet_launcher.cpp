@@ -22,9 +22,11 @@
 #include <mutex>
 #include <thread>
 
+#include "daemon/config.h"
 #include "daemon/config_table.h"
 #include "daemon/flotctl_client.h"
 #include "daemon/lockstep_gate.h"
+#include "daemon/startup_check.h"
 #include "kb/unique_fd.h"
 #include "verify/sil/fleet_monitor.h"
 #include "verify/sil/mission_scoring.h"
@@ -222,33 +224,48 @@ namespace {
 // its epoch (loop.epoch_fd).
 enum class Launch { kWaiting, kRetry, kFailed };
 
-struct Fleet {
-  std::unique_ptr<FleetMonitor> monitor;
-  std::vector<Child> children;
-  UniqueFd gate;  // mission.lockstep: the fleet's tick gate (loop.lockstep_fd in every child)
-};
-
-// Lockstep needs one loop.hz for the whole fleet (the gate counts ticks); the gate then opens for the
-// mission plus kLockstepMarginS, so every vehicle's clock is seen past the end, and the fleet stops there
-// instead of running on while the launcher collects its figures.
+// Lockstep needs one loop.hz for the whole fleet (the gate counts ticks). The gate opens up to the mission
+// plus kLockstepMarginS (every vehicle's clock is seen past the end, and the fleet stops there while the
+// launcher collects its figures), and never more than kLockstepLeadS ahead of the slowest clock the monitor
+// has seen: a launcher starved of CPU then holds the fleet back instead of overflowing the monitor's socket.
 constexpr double kLockstepMarginS = 2.0;
+constexpr double kLockstepLeadS = 20.0;
 
-Status lockstep_tick_limit(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehicles,
-                           uint64_t& limit) {
+Status lockstep_rate(const std::vector<ResolvedVehicle>& vehicles, double& hz) {
   const std::string fallback(daemon::find_config_key("loop.hz")->default_value);
-  std::string hz;
+  std::string first;
   for (const ResolvedVehicle& v : vehicles) {
     auto it = v.settings.find("loop.hz");
     const std::string mine = it == v.settings.end() ? fallback : it->second;
-    if (!hz.empty() && std::stod(mine) != std::stod(hz)) {
+    if (!first.empty() && std::stod(mine) != std::stod(first)) {
       return Status::error("mission.lockstep: every vehicle needs the same loop.hz (" + vehicles[0].id +
-                           " has " + hz + ", " + v.id + " has " + mine + ")");
+                           " has " + first + ", " + v.id + " has " + mine + ")");
     }
-    hz = mine;
+    if (first.empty()) first = mine;
   }
-  limit = static_cast<uint64_t>(std::ceil((scenario.duration_s + kLockstepMarginS) * std::stod(hz))) + 1;
+  hz = std::stod(first.empty() ? fallback : first);
   return Status();
 }
+
+// The fleet's tick gate as the launcher holds it.
+struct Lockstep {
+  UniqueFd fd;  // loop.lockstep_fd in every child
+  daemon::LockstepGate gate;
+  double hz = 0;
+  uint64_t last_tick = 0;  // the mission's end plus the margin
+
+  // Lets the fleet run up to kLockstepLeadS past `seen_s`, the slowest vehicle clock the monitor has seen.
+  void lead(double seen_s) {
+    const auto ticks = static_cast<uint64_t>(std::ceil((std::max(0.0, seen_s) + kLockstepLeadS) * hz)) + 1;
+    gate.set_tick_limit(std::min(ticks, last_tick));
+  }
+};
+
+struct Fleet {
+  std::unique_ptr<FleetMonitor> monitor;
+  std::vector<Child> children;
+  std::unique_ptr<Lockstep> lockstep;  // mission.lockstep
+};
 
 // Most launches of one mission when a daemon loses its port to another process between allocation and
 // bind (the ports are released by allocate_ports for the daemons to bind: a small window remains).
@@ -320,17 +337,21 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
     if (!f) return Status::error("cannot write " + c.dir + "/flotillad.conf");
   }
   if (scenario.lockstep) {
-    uint64_t limit = 0;
-    if (Status s = lockstep_tick_limit(scenario, vehicles, limit); !s.ok()) return s;
+    auto l = std::make_unique<Lockstep>();
+    if (Status s = lockstep_rate(vehicles, l->hz); !s.ok()) return s;
+    l->last_tick = static_cast<uint64_t>(std::ceil((scenario.duration_s + kLockstepMarginS) * l->hz)) + 1;
     UniqueFd made;
-    if (Status s = daemon::LockstepGate::create(static_cast<uint32_t>(vehicles.size()), limit, made); !s.ok())
+    if (Status s = daemon::LockstepGate::create(static_cast<uint32_t>(vehicles.size()), 0, made); !s.ok())
       return s;
-    fleet.gate.reset(::fcntl(made.get(), F_DUPFD_CLOEXEC, kGateSourceMinFd));
-    if (!fleet.gate) return Status::error(std::string("lockstep gate: fcntl: ") + std::strerror(errno));
+    l->fd.reset(::fcntl(made.get(), F_DUPFD_CLOEXEC, kGateSourceMinFd));
+    if (!l->fd) return Status::error(std::string("lockstep gate: fcntl: ") + std::strerror(errno));
+    if (Status s = daemon::LockstepGate::attach(l->fd.get(), l->gate); !s.ok()) return s;
+    l->lead(0);
+    fleet.lockstep = std::move(l);
   }
   if (Status s = fleet.monitor->start(); !s.ok()) return Status::error("monitor: " + s.message());
   for (Child& c : children) {
-    c.pid = spawn(options.flotillad, c, fleet.gate.get());
+    c.pid = spawn(options.flotillad, c, fleet.lockstep ? fleet.lockstep->fd.get() : -1);
     c.epoch_read.reset();  // the child has its copy
   }
 
@@ -362,6 +383,26 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
 }
 
 }  // namespace
+
+std::vector<std::string> check_fleet_config(const Scenario& scenario,
+                                            const std::vector<ResolvedVehicle>& vehicles) {
+  std::vector<std::string> errors;
+  for (const ResolvedVehicle& v : vehicles) {
+    daemon::Config config;
+    std::vector<std::string> mine;
+    for (const auto& [key, value] : v.settings) {
+      if (Status s = config.set(key, value); !s.ok()) mine.push_back(s.message());
+    }
+    if (!v.settings.contains("hal")) (void)config.set("hal", "sim");  // as launch() does
+    if (mine.empty()) mine = daemon::check_startup_config(config);
+    for (const std::string& m : mine) errors.push_back("vehicle " + v.id + ": " + m);
+  }
+  double hz = 0;
+  if (scenario.lockstep) {
+    if (Status s = lockstep_rate(vehicles, hz); !s.ok()) errors.push_back(s.message());
+  }
+  return errors;
+}
 
 Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehicles,
                    const LaunchOptions& options, MissionResult& result) {
@@ -430,7 +471,10 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
       result.error = "vehicles not ready within 15 s";
       failed = true;
     }
-    if (interrupted()) failed = true;
+    if (interrupted() && !failed) {
+      result.error = "interrupted";
+      failed = true;
+    }
   }
 
   // Run until every vehicle's clock has reached the mission length, reading the monitor's socket every few
@@ -439,6 +483,7 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
     (void)monitor->receive();
     const double t = monitor->min_time_s(ids);
     result.sim_seconds = std::max(result.sim_seconds, t);
+    if (fleet.lockstep) fleet.lockstep->lead(t);
     if (t >= scenario.duration_s) break;
     if (any_crashed()) {
       failed = true;

@@ -47,6 +47,12 @@ struct MissionResult {
   uint64_t monitor_drops = 0;  ///< gossip datagrams the monitor's socket dropped (any makes the mission fail)
 };
 
+/// Checks what run_mission() would find only when a daemon starts: each vehicle's settings as flotillad
+/// checks them (daemon/startup_check.h: hal, algorithm, addresses; "vehicle ID: key: reason") and, in
+/// lockstep, one loop.hz for the fleet. Empty when all is well.
+std::vector<std::string> check_fleet_config(const Scenario& scenario,
+                                            const std::vector<ResolvedVehicle>& vehicles);
+
 /// Runs `vehicles` (resolved from `scenario`) to completion. Returns an error only for a launcher problem
 /// (cannot write out_dir, cannot bind); vehicle crashes and timeouts are reported in `result`.
 [[nodiscard]] Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehicles,
