@@ -2,18 +2,19 @@
 // minimum turning radius, pushed by the water current and by wind (leeway). Defaults: a Platypus Lutra.
 #pragma once
 
+#include "hal/angles.h"
 #include "sim_hal/vehicle_model.h"
 
 namespace flotilla::sim {
 
 /// Physical parameters of BoatModel.
 struct BoatParams {
-  double max_speed_mps = 2.0;        ///< surge limit through the water (no reverse)
-  double max_yaw_rate_rps = 1.0472;  ///< yaw rate limit, radians per second (60 deg/s)
-  double min_turn_radius_m = 1.0;    ///< |yaw rate| <= surge / radius; 0 lets it turn in place
-  double speed_tau_s = 1.0;          ///< first-order time constant of the surge response
-  double yaw_tau_s = 0.4;            ///< first-order time constant of the yaw-rate response
-  double leeway = 0.03;              ///< fraction of the wind velocity that drifts the hull
+  double max_speed_mps = 2.0;                     ///< surge limit through the water (no reverse)
+  double max_yaw_rate_rps = hal::deg_to_rad(60);  ///< yaw rate limit, radians per second
+  double min_turn_radius_m = 1.0;                 ///< |yaw rate| <= surge / radius; 0 lets it turn in place
+  double speed_tau_s = 1.0;                       ///< first-order time constant of the surge response
+  double yaw_tau_s = 0.4;                         ///< first-order time constant of the yaw-rate response
+  double leeway = 0.03;                           ///< fraction of the wind velocity that drifts the hull
 };
 
 /// A boat on flat water at z = 0. Ground velocity = surge along the heading + current + leeway * wind.

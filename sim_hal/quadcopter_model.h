@@ -2,18 +2,19 @@
 // climb limits, with wind drag. Defaults: a small quadcopter of about 3 m/s.
 #pragma once
 
+#include "hal/angles.h"
 #include "sim_hal/vehicle_model.h"
 
 namespace flotilla::sim {
 
 /// Physical parameters of QuadcopterModel.
 struct QuadcopterParams {
-  double max_speed_mps = 3.0;        ///< horizontal ground-speed limit
-  double max_climb_mps = 1.0;        ///< vertical speed limit (up and down)
-  double max_accel_mps2 = 2.0;       ///< limit on |acceleration| (3-D), wind included
-  double velocity_tau_s = 0.3;       ///< first-order time constant of velocity tracking
-  double max_yaw_rate_rps = 1.5708;  ///< yaw-rate limit, radians per second (90 deg/s)
-  double drag_per_s = 0.1;           ///< wind drag: acceleration = drag * (wind - velocity), horizontal
+  double max_speed_mps = 3.0;                     ///< horizontal ground-speed limit
+  double max_climb_mps = 1.0;                     ///< vertical speed limit (up and down)
+  double max_accel_mps2 = 2.0;                    ///< limit on |acceleration| (3-D), wind included
+  double velocity_tau_s = 0.3;                    ///< first-order time constant of velocity tracking
+  double max_yaw_rate_rps = hal::deg_to_rad(90);  ///< yaw-rate limit, radians per second
+  double drag_per_s = 0.1;  ///< wind drag: acceleration = drag * (wind - velocity), horizontal
 };
 
 /// A quadcopter; the limits hold on the true state at every step: |a| <= max_accel, |v_xy| <= max_speed,

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 
+#include "hal/angles.h"
 #include "hal/platform.h"
 #include "sim_hal/vehicle_model.h"
 
@@ -12,13 +13,13 @@ namespace flotilla::sim {
 
 /// Parameters of SensorModel.
 struct SensorParams {
-  double gps_sigma_m = 0.3;           ///< white position noise per axis, metres (1 sigma)
-  double gps_bias_walk = 0.01;        ///< bias random walk per axis, metres per sqrt(second)
-  double gps_rate_hz = 5.0;           ///< position/speed fixes per second
-  double heading_sigma_rad = 0.0349;  ///< heading noise, radians (2 degrees)
-  double heading_rate_hz = 10.0;      ///< heading updates per second
-  double speed_sigma_mps = 0.05;      ///< ground-speed noise, metres per second
-  bool noisy_altitude = false;        ///< add noise and bias on z too (flying vehicles); else z is true
+  double gps_sigma_m = 0.3;                       ///< white position noise per axis, metres (1 sigma)
+  double gps_bias_walk = 0.01;                    ///< bias random walk per axis, metres per sqrt(second)
+  double gps_rate_hz = 5.0;                       ///< position/speed fixes per second
+  double heading_sigma_rad = hal::deg_to_rad(2);  ///< heading noise, radians (2 degrees)
+  double heading_rate_hz = 10.0;                  ///< heading updates per second
+  double speed_sigma_mps = 0.05;                  ///< ground-speed noise, metres per second
+  bool noisy_altitude = false;  ///< add noise and bias on z too (flying vehicles); else z is true
 };
 
 /// Turns the true state into the estimate a real vehicle would have. Deterministic for a seed and a sequence

@@ -1,6 +1,7 @@
 #include "sim_hal/sim_config.h"
 
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <system_error>
 
@@ -36,7 +37,11 @@ SimConfigKey number_key(std::string_view key, std::string_view unit, std::string
     access(c) = *v * scale;
     return Status();
   };
-  k.get = [access, scale](const SimConfig& c) { return format_double(access(c) / scale); };
+  // Converted back to text units, rounded to 1e-9 so that 60 deg/s does not print as 59.99999999999999.
+  k.get = [access, scale](const SimConfig& c) {
+    const double v = access(c) / scale;
+    return format_double(scale == 1.0 ? v : std::round(v * 1e9) / 1e9);
+  };
   return k;
 }
 
