@@ -47,8 +47,8 @@ bool make_pair(Pair& p, const std::string& key_file, bool observe, std::vector<d
     return false;
   }
   if (observe) {
-    p.rx->set_observer([&](bool sent, const Record& r) {
-      if (sent) return;
+    p.rx->set_observer([&](GossipTransport::RecordEvent event, const Record& r) {
+      if (event != GossipTransport::RecordEvent::kApplied) return;
       const double lat = now_us() - std::get<double>(r.value);
       std::lock_guard<std::mutex> g(mu);
       latencies.push_back(lat);

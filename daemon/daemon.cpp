@@ -133,8 +133,9 @@ Status Daemon::init() {
     if (Status s = kb::GossipTransport::create(*kb_, tc, transport_); !s.ok())
       return Status::error("transport: " + s.message());
     if (recorder_) {
-      transport_->set_observer(
-          [this](bool sent, const kb::Record& r) { recorder_->delta(record_time_s_.load(), sent, r); });
+      transport_->set_observer([this](kb::GossipTransport::RecordEvent event, const kb::Record& r) {
+        recorder_->delta(record_time_s_.load(), event, r);
+      });
     }
   }
   if (config_.boolean("shell.enabled")) {

@@ -40,14 +40,16 @@ void Recorder::pose(double t_s, const std::optional<hal::Pose>& truth, const hal
   std::fprintf(poses_, "%.4f,%.4f,%.5f,%.4f\n", e.position.x(), e.position.y(), e.heading_rad, e.speed_mps);
 }
 
-void Recorder::delta(double t_s, bool sent, const kb::Record& record) {
+void Recorder::delta(double t_s, kb::GossipTransport::RecordEvent event, const kb::Record& record) {
+  using E = kb::GossipTransport::RecordEvent;
+  const char* direction = event == E::kSent ? "sent" : event == E::kApplied ? "applied" : "stale";
   std::string value = kb::format_value(record.value);
   // CSV quoting: values may hold commas and quotes.
   std::string quoted = "\"";
   for (char c : value) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   quoted += '"';
   std::lock_guard<std::mutex> guard(deltas_mutex_);
-  std::fprintf(deltas_, "%.3f,%s,%s,%llu,%llu,%s\n", t_s, sent ? "sent" : "applied", record.key.c_str(),
+  std::fprintf(deltas_, "%.3f,%s,%s,%llu,%llu,%s\n", t_s, direction, record.key.c_str(),
                static_cast<unsigned long long>(record.version.clock),
                static_cast<unsigned long long>(record.version.writer), quoted.c_str());
 }

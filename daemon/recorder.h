@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hal/platform.h"
+#include "kb/gossip_transport.h"
 #include "kb/record.h"
 #include "kb/status.h"
 
@@ -24,8 +25,8 @@ class Recorder {
   /// (true_* empty when the platform has no truth). Loop thread only.
   void pose(double t_s, const std::optional<hal::Pose>& truth, const hal::Pose& estimate);
 
-  /// One row of deltas.csv: t_s,direction(sent|applied),key,clock,writer,value. Any thread.
-  void delta(double t_s, bool sent, const kb::Record& record);
+  /// One row of deltas.csv: t_s,direction(sent|applied|stale),key,clock,writer,value. Any thread.
+  void delta(double t_s, kb::GossipTransport::RecordEvent event, const kb::Record& record);
 
   /// Flushes both files.
   void flush();

@@ -99,10 +99,11 @@ DatagramVerdict GossipReceiver::handle_datagram(std::span<const uint8_t> datagra
     switch (kb_.apply_remote(r)) {
       case ApplyResult::kApplied:
         ++applied;
-        if (observer_) observer_(r);
+        if (observer_) observer_(r, true);
         break;
       case ApplyResult::kStale:
         ++stale;
+        if (observer_) observer_(r, false);
         break;
       case ApplyResult::kRejected:
         ++rejected;

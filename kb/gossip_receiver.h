@@ -35,8 +35,9 @@ enum class DatagramVerdict : uint8_t {
 /// Verifies, decodes and applies gossip datagrams. Not thread-safe: one thread calls handle_datagram().
 class GossipReceiver {
  public:
-  /// Called for every record applied (won the merge).
-  using AppliedObserver = std::function<void(const Record& record)>;
+  /// Called for every record received in an accepted datagram: `applied` when it won the merge, else it was
+  /// stale (the KB already held that version or a newer one).
+  using AppliedObserver = std::function<void(const Record& record, bool applied)>;
 
   /// A receiver for fleet `domain` that ignores datagrams from `self` and, when `key` is given, accepts only
   /// datagrams carrying a valid MAC under it (and, without a key, only datagrams without one).
@@ -53,7 +54,7 @@ class GossipReceiver {
   /// Puts back a request taken by take_resync_request() that could not be answered yet.
   void rearm_resync_request() { resync_requested_.store(true, std::memory_order_release); }
 
-  /// Sets the observer of applied records (call before the receive thread starts).
+  /// Sets the observer of received records (call before the receive thread starts).
   void set_observer(AppliedObserver observer) { observer_ = std::move(observer); }
 
   /// Number of senders with a replay window (bounded by kMaxSenders).

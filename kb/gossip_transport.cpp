@@ -104,7 +104,9 @@ GossipTransport::~GossipTransport() {
 void GossipTransport::set_observer(RecordObserver observer) {
   observer_ = std::move(observer);
   if (observer_) {
-    receiver_->set_observer([this](const Record& r) { observer_(false, r); });
+    receiver_->set_observer([this](const Record& r, bool applied) {
+      observer_(applied ? RecordEvent::kApplied : RecordEvent::kStale, r);
+    });
   } else {
     receiver_->set_observer(nullptr);
   }
@@ -181,7 +183,7 @@ void GossipTransport::transmit(std::span<const Record> records, uint8_t flags) {
   }
   if (tally.failed != 0) AtomicTransportCounters::add(counters_.send_errors, tally.failed);
   if (observer_) {
-    for (const Record* r : packed.sent) observer_(true, *r);
+    for (const Record* r : packed.sent) observer_(RecordEvent::kSent, *r);
   }
 }
 

@@ -28,9 +28,15 @@ namespace flotilla::kb {
 /// One agent's gossip endpoint. send() belongs to the daemon loop thread; everything else is thread-safe.
 class GossipTransport {
  public:
-  /// Called for every record sent (`sent` = true, loop thread) and every record applied from the network
-  /// (`sent` = false, receive thread). For SIL recording; must not block.
-  using RecordObserver = std::function<void(bool sent, const Record& record)>;
+  /// What happened to a record the observer is told about.
+  enum class RecordEvent : uint8_t {
+    kSent,     ///< sent (loop thread)
+    kApplied,  ///< received and applied: it won the merge (receive thread, or the loop's)
+    kStale,    ///< received, but the KB already held that version or a newer one
+  };
+  /// Called for every record sent and every record received in an accepted datagram. For SIL recording;
+  /// must not block.
+  using RecordObserver = std::function<void(RecordEvent event, const Record& record)>;
 
   /// Opens the socket (SO_REUSEADDR; multicast join; broadcast enable), loads the key (refuses a mode other
   /// than 0600 or a length other than 32 with a clear message), loads and increments the boot epoch. Does not

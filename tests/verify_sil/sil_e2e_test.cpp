@@ -86,9 +86,21 @@ TEST(SilE2E, DemoScenarioRunsSixGossipingDaemons) {
             "t_s,agent,role,true_x_m,true_y_m,true_heading_rad,est_x_m,est_y_m,est_heading_rad,speed_mps");
   size_t rows = 0;
   for (std::string line; std::getline(poses, line);) ++rows;
-  EXPECT_GT(rows, 6u * 500u);  // 6 vehicles x 60 s x 10 Hz, less a few skipped ticks
+  EXPECT_GE(rows, 6u * 600u);  // 6 vehicles x 60 s x 10 Hz: lockstep skips no tick
+  // Every delta sent and received: applied ones and stale copies (the periodic resyncs repeat versions).
+  std::ifstream deltas(dir + "/demo/base1/deltas.csv");
+  std::map<std::string, size_t> directions;
+  std::getline(deltas, header);
+  EXPECT_EQ(header, "t_s,direction,key,clock,writer,value");
+  for (std::string line; std::getline(deltas, line);) {
+    const size_t a = line.find(',');
+    ++directions[line.substr(a + 1, line.find(',', a + 1) - a - 1)];
+  }
+  EXPECT_GT(directions["sent"], 0u);
+  EXPECT_GT(directions["applied"], 0u);
+  EXPECT_GT(directions["stale"], 0u);
+  EXPECT_EQ(directions.size(), 3u);
   struct stat st {};
-  EXPECT_EQ(stat((dir + "/demo/base1/deltas.csv").c_str(), &st), 0);
 
   const std::string plot = run(std::string(FLOTILLA_PATH) + " plot " + dir + "/demo", &code);
   ASSERT_EQ(code, 0) << plot;

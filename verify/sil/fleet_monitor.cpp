@@ -14,8 +14,10 @@ Status FleetMonitor::create(const std::string& domain, uint16_t port, std::uniqu
   tc.receive_thread = false;        // receive() from the launcher's thread: no wake-up per datagram
   if (Status s = kb::GossipTransport::create(*m->kb_, tc, m->transport_); !s.ok()) return s;
   FleetMonitor* self = m.get();
-  m->transport_->set_observer([self](bool sent, const kb::Record& r) {
-    if (sent || !r.key.starts_with("agent.") || !r.key.ends_with(".truth")) return;
+  m->transport_->set_observer([self](kb::GossipTransport::RecordEvent event, const kb::Record& r) {
+    if (event != kb::GossipTransport::RecordEvent::kApplied || !r.key.starts_with("agent.") ||
+        !r.key.ends_with(".truth"))
+      return;
     const auto* v = std::get_if<std::vector<double>>(&r.value);
     if (v == nullptr || v->size() != 4) return;
     const std::string id = r.key.substr(6, r.key.size() - 6 - 6);
