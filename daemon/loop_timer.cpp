@@ -36,7 +36,7 @@ void LoopTimer::start(int64_t epoch_mono_ns) {
     // It counts as one overrun of tick 0, so a fleet started on a loaded machine shows it.
     const int64_t behind = (now - first) / period_ns_ + 1;
     first += behind * period_ns_;
-    virtual_s_ = static_cast<double>(behind) / hz_;
+    virtual_ticks_ = behind;
     std::lock_guard<std::mutex> guard(stats_mutex_);
     ++overruns_;
     skipped_ += static_cast<uint64_t>(behind);
@@ -47,6 +47,8 @@ void LoopTimer::start(int64_t epoch_mono_ns) {
 
 bool LoopTimer::set_rate(double hz) {
   if (gate_ != nullptr) return hz == hz_;
+  base_s_ = now_s();  // time so far stays; ticks from here on count at the new rate
+  virtual_ticks_ = 0;
   hz_ = hz;
   period_ns_ = static_cast<int64_t>(1e9 / (hz_ * time_scale_));
   return true;
@@ -70,7 +72,7 @@ bool LoopTimer::wait_at_gate() {
   if (first_) {
     first_ = false;
   } else {
-    virtual_s_ += 1.0 / hz_;
+    ++virtual_ticks_;
   }
   deadline_ = from_ns(to_ns(deadline_) + period_ns_);
   return true;
@@ -88,13 +90,13 @@ bool LoopTimer::wait() {
       // The last tick ran past its successor's deadline: count it and skip to the first future deadline.
       const int64_t missed = (now - next) / period_ns_ + 1;
       next += missed * period_ns_;
-      virtual_s_ += static_cast<double>(missed) / hz_;
+      virtual_ticks_ += missed;
       std::lock_guard<std::mutex> guard(stats_mutex_);
       ++overruns_;
       skipped_ += static_cast<uint64_t>(missed);
     }
     deadline_ = from_ns(next);
-    virtual_s_ += 1.0 / hz_;
+    ++virtual_ticks_;
   }
   int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline_, nullptr);
   if (rc == EINTR) return false;

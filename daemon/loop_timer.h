@@ -48,7 +48,7 @@ class LoopTimer {
   bool set_rate(double hz);
 
   /// Virtual seconds since start(), advancing exactly 1/hz per deadline (skipped deadlines included).
-  double now_s() const { return virtual_s_; }
+  double now_s() const { return base_s_ + static_cast<double>(virtual_ticks_) / hz_; }
 
   /// Thread-safe copy of the statistics (the shell asks from its own thread).
   LoopStats stats() const;
@@ -63,7 +63,10 @@ class LoopTimer {
   bool arrived_ = false;  // lockstep: arrived at the gate, not yet through
   int64_t period_ns_;     // wall nanoseconds per tick
   timespec deadline_{};   // next absolute deadline
-  double virtual_s_ = 0;
+  // Virtual time is counted in ticks, not summed in seconds: 251 ticks at 10 Hz are 25.1 s, not
+  // 25.100000000000087.
+  double base_s_ = 0;          // virtual time at the last rate change
+  int64_t virtual_ticks_ = 0;  // ticks (run or skipped) since then
   bool first_ = true;
 
   mutable std::mutex stats_mutex_;

@@ -57,7 +57,7 @@ TEST(LockstepGate, LoopsAdvanceTogetherUpToTheLimit) {
   EXPECT_FALSE(apart.load());
   for (uint32_t i = 0; i < kParties; ++i) {
     EXPECT_EQ(ticks[i].load(), static_cast<int64_t>(kLimit));
-    EXPECT_NEAR(final_time[i], static_cast<double>(kLimit - 1) / 10.0, 1e-9);
+    EXPECT_EQ(final_time[i], static_cast<double>(kLimit - 1) / 10.0);  // counted in ticks: no drift
   }
 }
 
