@@ -86,7 +86,8 @@ Status make_navio2(const Config& c, const hal::EnuFrame& frame, PlatformPtr& out
     return Status::error("hal=navio2: " + s.message());
   const std::string spi_path = c.text("navio2.spi_gps");
   const auto spi_hz = static_cast<uint32_t>(c.integer("navio2.spi_speed_hz"));
-  // Devices (spidev, PWM sysfs) open on the loop's first sense() and are retried until they do.
+  // Devices (spidev, PWM sysfs) open on the loop's first sense(), are retried until they do, and the backend
+  // is rebuilt the same way if one is lost later.
   auto build = [n, frame, spi_path, spi_hz](double /*now_s*/) -> BuildResult {
     auto spi = hal::navio2::SpiDevice::open(spi_path, spi_hz);
     if (!spi.ok()) return BuildResult::failure(spi.error());
@@ -94,7 +95,7 @@ Status make_navio2(const Config& c, const hal::EnuFrame& frame, PlatformPtr& out
     if (!platform.ok()) return BuildResult::failure(platform.error());
     return PlatformPtr(std::move(platform).value());
   };
-  out = std::make_unique<RetryingPlatform>("navio2", build, c.real("navio2.reopen_s"));
+  out = make_retrying_platform("navio2", build, c.real("navio2.reopen_s"));
   return Status();
 }
 
@@ -125,7 +126,7 @@ Status make_dronecan(const Config& c, const hal::EnuFrame& frame, PlatformPtr& o
     if (!platform.ok()) return BuildResult::failure(platform.error());
     return PlatformPtr(std::move(platform).value());
   };
-  out = std::make_unique<RetryingPlatform>("dronecan", build, c.real("dronecan.reopen_s"));
+  out = make_retrying_platform("dronecan", build, c.real("dronecan.reopen_s"));
   return Status();
 }
 

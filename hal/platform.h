@@ -69,6 +69,12 @@ class Platform {
   /// Bit set of StatusFlag.
   virtual uint32_t status() const = 0;
 
+  /// Why a device this backend needs is lost (unplugged, removed or down: ENODEV, ENXIO, ENETDOWN, EIO, a
+  /// vanished sysfs file, ...), or empty while its devices work. A lost backend reports kStatusFailed and
+  /// does not recover by itself: ReopeningPlatform destroys it and builds a new one. Backends without
+  /// devices, or that reopen by themselves (platypus), keep this default.
+  virtual std::string lost_reason() const { return {}; }
+
   /// The true pose, known only to simulated platforms (for scoring and recording; algorithms must use
   /// pose()). Real hardware has no such thing and returns nullopt.
   virtual std::optional<Pose> true_pose() const { return std::nullopt; }
