@@ -59,10 +59,13 @@ Result<std::unique_ptr<Navio2Platform>> Navio2Platform::create(const Navio2Confi
   auto p = std::unique_ptr<Navio2Platform>(
       new Navio2Platform(config, frame, std::move(gps_spi), std::move(a).value(), std::move(b).value()));
   p->command(0.0, 0.0);  // neutral pulses before the outputs turn on
-  if (p->pwm_failed_) return R::failure("navio2: writing the neutral pulse failed");
+  p->write_pulses();
+  if (!p->lost_.empty()) return R::failure(p->lost_);
   if (Status s = p->out_a_->set_enabled(true); !s.ok()) return R::failure(s.message());
   if (Status s = p->out_b_->set_enabled(true); !s.ok()) return R::failure(s.message());
-  (void)p->gps_.enable_nav_pvt();  // a failure shows as no fix (kStatusReducedSensing) and in gps().stats()
+  // A receiver that is absent or unconfigured answers 0xFF (no fix, kStatusReducedSensing); a failed transfer
+  // means the spidev itself is broken.
+  if (Status s = p->gps_.enable_nav_pvt(); !s.ok()) return R::failure(s.message());
   return p;
 }
 
@@ -80,11 +83,19 @@ Navio2Platform::Navio2Platform(const Navio2Config& config, const EnuFrame& frame
 
 Navio2Platform::~Navio2Platform() {
   command(0.0, 0.0);
+  write_pulses();  // best effort: outputs already gone just fail
+}
+
+void Navio2Platform::lose(const std::string& why) {
+  if (lost_.empty()) lost_ = why;  // keep the first cause
 }
 
 void Navio2Platform::sense(double now_s) {
   now_s_ = now_s;
-  if (gps_.poll() && gps_.latest()->usable()) {
+  const uint64_t spi_failures = gps_.stats().transfer_failures;
+  const bool got_fix = gps_.poll();
+  if (gps_.stats().transfer_failures != spi_failures) lose(gps_.last_error());
+  if (got_fix && gps_.latest()->usable()) {
     const NavPvt& n = *gps_.latest();
     Position p = frame_.to_local(GeoPoint{n.latitude_deg, n.longitude_deg, frame_.origin().alt_m});
     p.z() = 0.0;
@@ -104,6 +115,7 @@ void Navio2Platform::sense(double now_s) {
     guidance_.reset();
     command(0.0, 0.0);
   }
+  write_pulses();
 }
 
 bool Navio2Platform::fix_fresh() const {
@@ -111,7 +123,8 @@ bool Navio2Platform::fix_fresh() const {
 }
 
 MoveStatus Navio2Platform::move_to(const Position& target, double tolerance_m) {
-  if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0 || !fix_fresh()) {
+  if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0 || !fix_fresh() ||
+      !lost_.empty()) {
     stop();
     return MoveStatus::kError;
   }
@@ -120,6 +133,7 @@ MoveStatus Navio2Platform::move_to(const Position& target, double tolerance_m) {
   const GuidanceOutput out = guidance_.update(pose_, target, tolerance_m, dt_s);
   const auto& cmd = std::get<SurgeYawCommand>(out.command);
   command(cmd.surge_mps, cmd.yaw_rate_rps);
+  write_pulses();
   moving_ = !out.arrived;
   return out.arrived ? MoveStatus::kArrived : MoveStatus::kMoving;
 }
@@ -129,6 +143,7 @@ void Navio2Platform::stop() {
   moving_ = false;
   last_move_s_ = -1.0;
   command(0.0, 0.0);
+  write_pulses();
 }
 
 double Navio2Platform::esc_pulse_us(double throttle) const {
@@ -150,9 +165,11 @@ void Navio2Platform::command(double surge_mps, double yaw_rate_rps) {
     thrust_us_ = esc_pulse_us(t - turn);  // left
     rudder_us_ = esc_pulse_us(t + turn);  // right
   }
-  const bool a_ok = out_a_->set_pulse_us(thrust_us_).ok();
-  const bool b_ok = out_b_->set_pulse_us(rudder_us_).ok();
-  pwm_failed_ = !(a_ok && b_ok);
+}
+
+void Navio2Platform::write_pulses() {
+  if (Status s = out_a_->set_pulse_us(thrust_us_); !s.ok()) lose(s.message());
+  if (Status s = out_b_->set_pulse_us(rudder_us_); !s.ok()) lose(s.message());
 }
 
 double Navio2Platform::battery_percent() const {
@@ -160,9 +177,9 @@ double Navio2Platform::battery_percent() const {
 }
 
 uint32_t Navio2Platform::status() const {
-  if (pwm_failed_) return kStatusFailed;
+  if (!lost_.empty()) return kStatusFailed;
   uint32_t s = kStatusOk;
-  if (!fix_fresh()) s |= kStatusReducedSensing;
+  if (!fix_fresh() || !battery_reading_) s |= kStatusReducedSensing;
   if (moving_) s |= kStatusMoving;
   return s;
 }

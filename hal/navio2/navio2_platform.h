@@ -1,13 +1,15 @@
 // Navio2Platform: hal::Platform for a boat driven by a Raspberry Pi 3 + Navio2: position and velocity from
 // the u-blox NAV-PVT over SPI, thrusters/rudder on RCIO PWM outputs, battery from the RCIO ADC power module.
 // Heading comes from the GPS velocity direction (the MPU9250 is not used yet), so it only updates while
-// moving.
+// moving. A PWM write or SPI transfer that fails makes the platform lost (lost_reason(), kStatusFailed):
+// hal::ReopeningPlatform then rebuilds it, which re-exports the channels and writes neutral before enabling.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "hal/geodesy.h"
@@ -56,8 +58,9 @@ Status validate_navio2_config(const Navio2Config& config);
 /// A Navio2 boat. Loop-thread only; SPI polls are bounded (UbloxSpi::kMaxChunksPerPoll).
 class Navio2Platform final : public Platform {
  public:
-  /// Opens the PWM channels (exported if needed, neutral pulse written, then enabled) and takes `gps_spi`.
-  /// Fails on an invalid config or a PWM error, naming the file.
+  /// Opens the PWM channels (exported if needed, neutral pulse written, then enabled), takes `gps_spi` and
+  /// asks the receiver for NAV-PVT. Fails on an invalid config, a PWM error (naming the file) or an SPI
+  /// transfer error.
   [[nodiscard]] static Result<std::unique_ptr<Navio2Platform>> create(const Navio2Config& config,
                                                                       const EnuFrame& frame,
                                                                       std::unique_ptr<SpiTransport> gps_spi);
@@ -65,12 +68,19 @@ class Navio2Platform final : public Platform {
   ~Navio2Platform() override;
 
   std::string_view name() const override { return "navio2"; }
+  /// Polls the GPS, reads the ADC at 1 Hz, and rewrites the current pulses (so a vanished PWM chip is noticed
+  /// while idle too).
   void sense(double now_s) override;
+  /// Guidance toward `target`; kError (and neutral) with no fresh fix, a lost device or a bad target.
   MoveStatus move_to(const Position& target, double tolerance_m) override;
   void stop() override;
   Pose pose() const override { return pose_; }
   double battery_percent() const override;
+  /// kStatusFailed once lost; kStatusReducedSensing without a fresh fix or a readable battery ADC.
   uint32_t status() const override;
+  /// The first PWM write or GPS SPI transfer that failed (a removed sysfs file, ENODEV, ESHUTDOWN, EIO, ...);
+  /// empty while every output and the GPS work. The ADC is reopened at each read, so it never makes this set.
+  std::string lost_reason() const override { return lost_; }
 
   /// Pulses written last, microseconds (thrust/left, rudder/right).
   double thrust_pulse_us() const { return thrust_us_; }
@@ -84,6 +94,8 @@ class Navio2Platform final : public Platform {
   bool fix_fresh() const;
   double esc_pulse_us(double throttle) const;
   void command(double surge_mps, double yaw_rate_rps);
+  void write_pulses();
+  void lose(const std::string& why);
 
   Navio2Config config_;
   EnuFrame frame_;
@@ -100,7 +112,7 @@ class Navio2Platform final : public Platform {
   double now_s_ = 0.0;
   double last_move_s_ = -1.0;
   bool moving_ = false;
-  bool pwm_failed_ = false;
+  std::string lost_;
   double thrust_us_ = 0.0;
   double rudder_us_ = 0.0;
 };

@@ -34,6 +34,7 @@ bool UbloxSpi::poll() {
     Status s = spi_.transfer(tx, rx);
     if (!s.ok()) {
       ++stats_.transfer_failures;
+      last_error_ = s.message();
       break;
     }
     ++stats_.transfers;
@@ -49,6 +50,7 @@ Status UbloxSpi::send(std::span<const uint8_t> frame) {
   Status s = spi_.transfer(frame, rx);
   if (!s.ok()) {
     ++stats_.transfer_failures;
+    last_error_ = s.message();
     return s;
   }
   ++stats_.transfers;

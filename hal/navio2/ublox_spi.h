@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 
 #include "hal/navio2/spi_device.h"
 #include "hal/navio2/ubx.h"
@@ -48,6 +49,8 @@ class UbloxSpi {
   const UbloxSpiStats& stats() const { return stats_; }
   /// Framing counters.
   const UbxParserStats& parser_stats() const { return parser_.stats(); }
+  /// The message of the last failed transfer; empty if none failed.
+  const std::string& last_error() const { return last_error_; }
 
  private:
   bool drain_frames();
@@ -55,6 +58,7 @@ class UbloxSpi {
   UbxParser parser_;
   std::optional<NavPvt> latest_;
   UbloxSpiStats stats_;
+  std::string last_error_;
 };
 
 }  // namespace flotilla::hal::navio2

@@ -2,6 +2,7 @@ flotilla_add_test(navio2_test
   SOURCES
     ms5611_test.cpp
     navio2_platform_test.cpp
+    navio2_reopen_test.cpp
     rcio_adc_test.cpp
     sysfs_pwm_test.cpp
     ublox_spi_test.cpp

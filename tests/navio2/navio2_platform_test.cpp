@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "tests/navio2/fake_ublox_spi.h"
@@ -116,6 +117,57 @@ TEST_F(Navio2PlatformTest, DestructorWritesNeutral) {
   ASSERT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kMoving);
   boat.reset();
   EXPECT_EQ(duty(0), "1000000");
+}
+
+// Tests that the current pulses are rewritten at every sense, so outputs are refreshed while idle.
+TEST_F(Navio2PlatformTest, SenseRewritesPulsesWhileIdle) {
+  make();
+  t.write("pwmchip0/pwm0/duty_cycle", "0");
+  boat->sense(0.1);
+  EXPECT_EQ(duty(0), "1000000");
+  EXPECT_EQ(duty(1), "1500000");
+}
+
+// Tests that a PWM chip removed after a good start makes the platform lost at the next sense while idle:
+// failed status, the reason names the file, and moves are refused.
+TEST_F(Navio2PlatformTest, RemovedPwmChipIsLost) {
+  make();
+  gps_fix(0.0, 1.0, 0.1);
+  ASSERT_EQ(boat->status(), kStatusOk);
+  std::filesystem::remove_all(t.root() / "pwmchip0");
+  boat->sense(0.2);
+  EXPECT_EQ(boat->status(), kStatusFailed);
+  EXPECT_NE(boat->lost_reason().find("pwmchip0/pwm0/duty_cycle: No such file or directory"),
+            std::string::npos)
+      << boat->lost_reason();
+  EXPECT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kError);
+}
+
+// Tests that a failing GPS SPI transfer makes the platform lost, naming the transfer error.
+TEST_F(Navio2PlatformTest, FailingSpiIsLost) {
+  make();
+  EXPECT_TRUE(boat->lost_reason().empty());
+  spi->fail = true;
+  boat->sense(0.1);
+  EXPECT_EQ(boat->lost_reason(), "SPI transfer on fake: Input/output error");
+  EXPECT_EQ(boat->status(), kStatusFailed);
+}
+
+// Tests that an unreadable ADC is reduced sensing (battery unknown), not a loss, and recovers by itself.
+TEST_F(Navio2PlatformTest, RemovedAdcIsReducedSensingUntilBack) {
+  make();
+  gps_fix(0.0, 1.0, 0.1);
+  ASSERT_EQ(boat->status(), kStatusOk);
+  std::filesystem::remove_all(t.root() / "adc");
+  gps_fix(0.0, 1.0, 1.2);
+  EXPECT_EQ(boat->status(), kStatusOk | kStatusReducedSensing);
+  EXPECT_EQ(boat->battery_percent(), -1.0);
+  EXPECT_TRUE(boat->lost_reason().empty());
+  t.write("adc/ch2", "1000\n");
+  t.write("adc/ch3", "0\n");
+  gps_fix(0.0, 1.0, 2.3);
+  EXPECT_EQ(boat->status(), kStatusOk);
+  EXPECT_GT(boat->battery_percent(), 0.0);
 }
 
 // Tests that a missing PWM chip fails create, naming the file.
