@@ -4,7 +4,6 @@
 
 #include "daemon/retrying_platform.h"
 #include "hal/dronecan/dronecan_platform.h"
-#include "hal/dronecan/socketcan_transport.h"
 #include "hal/geodesy.h"
 #include "hal/navio2/navio2_platform.h"
 #include "hal/navio2/spi_device.h"
@@ -119,10 +118,10 @@ Status make_dronecan(const Config& c, const hal::EnuFrame& frame, PlatformPtr& o
   if (Status s = hal::dronecan::validate_dronecan_config(d); !s.ok())
     return Status::error("hal=dronecan: " + s.message());
   const std::string iface = c.text("dronecan.iface");
+  // The CAN socket opens on the loop's first sense(); an interface that is missing, down or lost later makes
+  // the backend be rebuilt every dronecan.reopen_s.
   auto build = [d, frame, iface](double now_s) -> BuildResult {
-    auto transport = hal::dronecan::SocketCanTransport::open(iface);
-    if (!transport.ok()) return BuildResult::failure(transport.error());
-    auto platform = hal::dronecan::DroneCanPlatform::create(d, frame, std::move(transport).value(), now_s);
+    auto platform = hal::dronecan::DroneCanPlatform::open(d, frame, iface, now_s);
     if (!platform.ok()) return BuildResult::failure(platform.error());
     return PlatformPtr(std::move(platform).value());
   };

@@ -8,6 +8,7 @@
 #include "hal/dronecan/actuator_array_command.h"
 #include "hal/dronecan/esc_raw_command.h"
 #include "hal/dronecan/esc_status.h"
+#include "hal/dronecan/socketcan_transport.h"
 
 namespace flotilla::hal::dronecan {
 namespace {
@@ -60,6 +61,15 @@ Result<std::unique_ptr<DroneCanPlatform>> DroneCanPlatform::create(const DroneCa
       new DroneCanPlatform(config, frame, std::move(transport), std::move(node).value()));
 }
 
+Result<std::unique_ptr<DroneCanPlatform>> DroneCanPlatform::open(const DroneCanConfig& config,
+                                                                 const EnuFrame& frame,
+                                                                 const std::string& interface_name,
+                                                                 double now_s) {
+  auto transport = SocketCanTransport::open(interface_name);
+  if (!transport.ok()) return Result<std::unique_ptr<DroneCanPlatform>>::failure(transport.error());
+  return create(config, frame, std::move(transport).value(), now_s);
+}
+
 DroneCanPlatform::DroneCanPlatform(const DroneCanConfig& config, const EnuFrame& frame,
                                    std::unique_ptr<FrameTransport> transport, std::unique_ptr<Node> node)
     : config_(config),
@@ -91,12 +101,17 @@ void DroneCanPlatform::on_fix(const Transfer& t) {
   fix_s_ = now_s_;
 }
 
+bool DroneCanPlatform::lost() const {
+  return !transport_->lost_reason().empty();
+}
+
 bool DroneCanPlatform::fix_fresh() const {
   return fix_s_ && now_s_ - *fix_s_ <= config_.fix_timeout_s;
 }
 
 void DroneCanPlatform::sense(double now_s) {
   now_s_ = now_s;
+  if (lost()) return;  // nothing reaches the bus any more (not even NodeStatus): status says failed
   node_->spin(to_us(now_s), /*timeout_ms=*/0);
   if (moving_ && !fix_fresh()) {  // failsafe: cannot steer blind
     guidance_.reset();
@@ -106,7 +121,7 @@ void DroneCanPlatform::sense(double now_s) {
 }
 
 MoveStatus DroneCanPlatform::move_to(const Position& target, double tolerance_m) {
-  if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0 || !fix_fresh()) {
+  if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0 || !fix_fresh() || lost()) {
     stop();
     return MoveStatus::kError;
   }
@@ -147,6 +162,7 @@ void DroneCanPlatform::command(double surge_mps, double yaw_rate_rps) {
 }
 
 void DroneCanPlatform::send_now() {
+  if (lost()) return;
   bool ok = node_->publish(esc_, config_.priority).ok();
   if (rudder_) ok = node_->publish(*rudder_, config_.priority).ok() && ok;
   send_failed_ = !ok;
@@ -160,6 +176,7 @@ double DroneCanPlatform::battery_percent() const {
 }
 
 uint32_t DroneCanPlatform::status() const {
+  if (lost()) return kStatusFailed;
   uint32_t s = kStatusOk;
   if (!fix_fresh()) s |= kStatusReducedSensing;
   if (send_failed_) s |= kStatusReducedMovement;

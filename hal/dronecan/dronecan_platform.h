@@ -1,11 +1,14 @@
 // DroneCanPlatform: hal::Platform for a boat whose GPS and thrusters sit on a DroneCAN bus. Position and
 // velocity come from gnss.Fix2, battery voltage from esc.Status; commands go out as esc.RawCommand (and an
-// actuator.ArrayCommand for a rudder), streamed at every sense() because DroneCAN ESCs stop on silence.
+// actuator.ArrayCommand for a rudder), streamed at every sense() because DroneCAN ESCs stop on silence. A
+// transport that reports its interface down or removed makes the platform lost (lost_reason(),
+// kStatusFailed): hal::ReopeningPlatform then rebuilds it on a new socket.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "hal/dronecan/actuator_array_command.h"
@@ -56,18 +59,30 @@ class DroneCanPlatform final : public Platform {
   [[nodiscard]] static Result<std::unique_ptr<DroneCanPlatform>> create(
       const DroneCanConfig& config, const EnuFrame& frame, std::unique_ptr<FrameTransport> transport,
       double now_s);
+  /// Opens a SocketCanTransport on `interface_name` (dronecan.iface) and creates the platform on it: what
+  /// hal=dronecan builds and rebuilds through ReopeningPlatform. Fails naming the interface (no SocketCAN,
+  /// not found, down) or the config error.
+  [[nodiscard]] static Result<std::unique_ptr<DroneCanPlatform>> open(const DroneCanConfig& config,
+                                                                      const EnuFrame& frame,
+                                                                      const std::string& interface_name,
+                                                                      double now_s);
 
   std::string_view name() const override { return "dronecan"; }
   /// Receives pending frames (Fix2, esc.Status), refreshes the pose, publishes NodeStatus at 1 Hz and streams
-  /// the current command.
+  /// the current command; does nothing once the transport is lost.
   void sense(double now_s) override;
-  /// Guidance toward `target`; kError (and neutral) with no fresh fix or a bad target/tolerance.
+  /// Guidance toward `target`; kError (and neutral) with no fresh fix, a lost transport or a bad
+  /// target/tolerance.
   MoveStatus move_to(const Position& target, double tolerance_m) override;
   /// Zero throttle, rudder centred, sent at once and streamed.
   void stop() override;
   Pose pose() const override { return pose_; }
   double battery_percent() const override;
+  /// kStatusFailed once the transport is lost; kStatusReducedMovement while frames are refused (TX queue
+  /// full); kStatusReducedSensing without a fresh fix.
   uint32_t status() const override;
+  /// The transport's lost_reason(): the CAN interface went down or was removed; empty while it works.
+  std::string lost_reason() const override { return transport_->lost_reason(); }
 
   /// The setpoints streamed last (RawCommand cmd array).
   const EscRawCommand& last_esc_command() const { return esc_; }
@@ -79,6 +94,7 @@ class DroneCanPlatform final : public Platform {
                    std::unique_ptr<FrameTransport> transport, std::unique_ptr<Node> node);
   void on_fix(const Transfer& t);
   bool fix_fresh() const;
+  bool lost() const;
   void command(double surge_mps, double yaw_rate_rps);
   void send_now();
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "hal/dronecan/can_id.h"
 #include "hal/result.h"
@@ -23,6 +24,10 @@ class FrameTransport {
 
   /// Returns the next received frame, waiting at most `timeout_ms` (0 = poll); nullopt if none arrived.
   virtual std::optional<CanFrame> receive(int timeout_ms) = 0;
+
+  /// Why the device is gone (interface down or removed), or empty while it works. A refused frame (TX queue
+  /// full) is not a loss. A lost transport does not recover: open a new one.
+  virtual std::string lost_reason() const { return {}; }
 };
 
 }  // namespace flotilla::hal::dronecan

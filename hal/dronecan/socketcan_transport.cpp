@@ -4,6 +4,7 @@
 #include <linux/can/raw.h>
 #include <net/if.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -12,6 +13,15 @@
 #include <memory>
 
 namespace flotilla::hal::dronecan {
+namespace {
+
+// Errors that say the interface is down or gone, not that one frame was refused (ENOBUFS/EAGAIN: TX queue
+// full, which bus-off or a bus without ACK cause and which clears by itself).
+bool interface_lost(int err) {
+  return err == ENETDOWN || err == ENODEV || err == ENXIO || err == EIO || err == ENETUNREACH || err == EBADF;
+}
+
+}  // namespace
 
 Result<std::unique_ptr<SocketCanTransport>> SocketCanTransport::open(const std::string& interface_name,
                                                                      const std::vector<CanFilter>& filters) {
@@ -28,6 +38,14 @@ Result<std::unique_ptr<SocketCanTransport>> SocketCanTransport::open(const std::
   const unsigned index = ::if_nametoindex(interface_name.c_str());
   if (index == 0) {
     return R::failure("CAN interface '" + interface_name + "' not found: " + std::strerror(errno));
+  }
+  // A socket binds to a down interface too, but then every send fails: refuse it, so that it is reopened
+  // once up. (Should a kernel refuse SIOCGIFFLAGS on a CAN socket, the first send or read tells instead.)
+  ifreq ifr{};
+  std::memcpy(ifr.ifr_name, interface_name.c_str(), interface_name.size() + 1);
+  if (::ioctl(fd.get(), SIOCGIFFLAGS, &ifr) == 0 && !(ifr.ifr_flags & IFF_UP)) {
+    return R::failure("CAN interface '" + interface_name + "' is down (ip link set " + interface_name +
+                      " up)");
   }
   std::vector<can_filter> kfilters;
   if (filters.empty()) {
@@ -52,7 +70,15 @@ Result<std::unique_ptr<SocketCanTransport>> SocketCanTransport::open(const std::
   return R(std::unique_ptr<SocketCanTransport>(new SocketCanTransport(std::move(fd), interface_name)));
 }
 
+void SocketCanTransport::lose(int err, const char* what) {
+  if (lost_.empty()) lost_ = std::string(what) + " '" + interface_name_ + "' failed: " + std::strerror(err);
+}
+
 Status SocketCanTransport::send(const CanFrame& frame) {
+  if (!lost_.empty()) {
+    ++stats_.send_failures;
+    return Status::error(lost_);
+  }
   if (frame.length > kCanMaxDataBytes) {
     ++stats_.send_failures;
     return Status::error("frame length " + std::to_string(frame.length) + " exceeds 8");
@@ -64,6 +90,7 @@ Status SocketCanTransport::send(const CanFrame& frame) {
   const ssize_t n = ::write(fd_.get(), &k, sizeof(k));
   if (n != static_cast<ssize_t>(sizeof(k))) {
     ++stats_.send_failures;
+    if (n < 0 && interface_lost(errno)) lose(errno, "write to");
     return Status::error("write to '" + interface_name_ + "' failed: " +
                          (n < 0 ? std::string(std::strerror(errno)) : std::string("short write")));
   }
@@ -72,14 +99,27 @@ Status SocketCanTransport::send(const CanFrame& frame) {
 }
 
 std::optional<CanFrame> SocketCanTransport::receive(int timeout_ms) {
+  if (!lost_.empty()) return std::nullopt;
   for (;;) {
     pollfd p{fd_.get(), POLLIN, 0};
     const int ready = ::poll(&p, 1, timeout_ms);
     if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) return std::nullopt;
+    if (ready < 0 || (p.revents & POLLNVAL)) {
+      ++stats_.receive_errors;
+      lose(ready < 0 ? errno : EBADF, "poll on");
+      return std::nullopt;
+    }
+    if (ready == 0) return std::nullopt;
     can_frame k{};
+    // POLLERR: the kernel queued an error on the socket (ENETDOWN when the interface went down, ENODEV when
+    // it was removed), which this read returns.
     const ssize_t n = ::read(fd_.get(), &k, sizeof(k));
-    if (n < 0) return std::nullopt;  // EAGAIN after a spurious wakeup, or the device went down
+    if (n < 0) {
+      if (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK) return std::nullopt;
+      ++stats_.receive_errors;
+      if (interface_lost(errno)) lose(errno, "read from");
+      return std::nullopt;
+    }
     if (n != static_cast<ssize_t>(sizeof(k)) || !(k.can_id & CAN_EFF_FLAG) ||
         (k.can_id & (CAN_RTR_FLAG | CAN_ERR_FLAG)) || k.can_dlc > kCanMaxDataBytes) {
       ++stats_.frames_discarded;

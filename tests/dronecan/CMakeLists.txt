@@ -4,6 +4,7 @@ flotilla_add_test(dronecan_test
     bit_stream_test.cpp
     can_id_test.cpp
     dronecan_platform_test.cpp
+    dronecan_reopen_test.cpp
     dsdl_signature_test.cpp
     esc_raw_command_test.cpp
     esc_status_test.cpp

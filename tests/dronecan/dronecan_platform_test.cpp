@@ -8,20 +8,10 @@
 #include "hal/dronecan/esc_raw_command.h"
 #include "hal/dronecan/esc_status.h"
 #include "hal/dronecan/loopback_bus.h"
+#include "tests/dronecan/switchable_link.h"
 
 namespace flotilla::hal::dronecan {
 namespace {
-
-// Lets the platform own a transport while the bus owns the endpoint.
-class EndpointRef final : public FrameTransport {
- public:
-  explicit EndpointRef(LoopbackEndpoint& ep) : ep_(ep) {}
-  Status send(const CanFrame& f) override { return ep_.send(f); }
-  std::optional<CanFrame> receive(int timeout_ms) override { return ep_.receive(timeout_ms); }
-
- private:
-  LoopbackEndpoint& ep_;
-};
 
 constexpr double kLat = 47.6;
 constexpr double kLon = -122.3;
@@ -34,8 +24,8 @@ class DroneCanPlatformTest : public ::testing::Test {
     config.rudder_actuator_id = 7;
     auto frame = EnuFrame::create(GeoPoint{kLat, kLon, 0.0});
     ASSERT_TRUE(frame.ok());
-    auto p =
-        DroneCanPlatform::create(config, frame.value(), std::make_unique<EndpointRef>(bus.attach()), 0.0);
+    auto p = DroneCanPlatform::create(config, frame.value(),
+                                      std::make_unique<testing::SwitchableEndpoint>(bus.attach(), link), 0.0);
     ASSERT_TRUE(p.ok()) << p.error();
     boat = std::move(p).value();
     gps = Node::create(bus.attach(), 120, 0).value();
@@ -64,6 +54,7 @@ class DroneCanPlatformTest : public ::testing::Test {
   void listen(double now_s) { esc_node->spin(static_cast<uint64_t>(now_s * 1e6), 0); }
 
   LoopbackBus bus;
+  testing::SwitchableLink link;
   std::unique_ptr<DroneCanPlatform> boat;
   std::unique_ptr<Node> gps;
   std::unique_ptr<Node> esc_node;
@@ -143,6 +134,38 @@ TEST_F(DroneCanPlatformTest, BatteryFromEscStatus) {
   ASSERT_TRUE(esc_node->publish(s).ok());
   boat->sense(0.1);
   EXPECT_NEAR(boat->battery_percent(), 50.0, 1e-6);
+}
+
+// Tests that an interface going down mid-move is a failed status (not just reduced movement), moves are
+// refused, and nothing more is sent on the lost transport.
+TEST_F(DroneCanPlatformTest, InterfaceDownIsFailedAndCommandsNothing) {
+  make();
+  gps_fix(0.0f, 1.0f, 0.1);
+  ASSERT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kMoving);
+  link.down = true;
+  boat->sense(0.2);
+  EXPECT_EQ(boat->status(), kStatusFailed);
+  EXPECT_EQ(boat->lost_reason(), "write to 'loop0' failed: Network is down");
+  const int attempts = link.send_attempts;
+  EXPECT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kError);
+  boat->stop();
+  for (double t = 0.3; t < 2.0; t += 0.1) boat->sense(t);
+  EXPECT_EQ(link.send_attempts, attempts) << "a lost transport is not written to";
+}
+
+// Tests that refused frames (TX queue full, as on bus-off) are reduced movement only, and clear by
+// themselves.
+TEST_F(DroneCanPlatformTest, RefusedFramesAreReducedMovementNotLost) {
+  make();
+  gps_fix(0.0f, 1.0f, 0.1);
+  link.queue_full = true;
+  boat->sense(0.2);
+  EXPECT_TRUE(boat->status() & kStatusReducedMovement);
+  EXPECT_FALSE(boat->status() & kStatusFailed);
+  EXPECT_TRUE(boat->lost_reason().empty());
+  link.queue_full = false;
+  gps_fix(0.0f, 1.0f, 0.3);
+  EXPECT_EQ(boat->status(), kStatusOk);
 }
 
 // Tests that identical left and right ESC indices are rejected by name.

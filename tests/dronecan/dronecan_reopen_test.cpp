@@ -1,0 +1,120 @@
+// The DroneCAN backend behind hal::ReopeningPlatform, as flotillad builds it for hal=dronecan, on the
+// in-process bus: the interface goes down after a good start (the transport is lost) and comes back.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hal/dronecan/dronecan_platform.h"
+#include "hal/dronecan/esc_raw_command.h"
+#include "hal/dronecan/gnss_fix2.h"
+#include "hal/dronecan/loopback_bus.h"
+#include "hal/dronecan/node_status.h"
+#include "hal/reopening_platform.h"
+#include "tests/dronecan/switchable_link.h"
+
+namespace flotilla::hal::dronecan {
+namespace {
+
+constexpr double kLat = 47.6;
+constexpr double kLon = -122.3;
+
+class DroneCanReopenTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto frame = EnuFrame::create(GeoPoint{kLat, kLon, 0.0});
+    ASSERT_TRUE(frame.ok());
+    // The daemon's builder (daemon/platform_factory.cpp) with SocketCanTransport::open replaced by an
+    // endpoint on the in-process bus; like open(), it refuses a down interface.
+    auto build = [this, f = frame.value()](double now_s) -> Result<std::unique_ptr<Platform>> {
+      using R = Result<std::unique_ptr<Platform>>;
+      if (link.down) return R::failure("CAN interface 'loop0' is down (ip link set loop0 up)");
+      auto p = DroneCanPlatform::create(
+          DroneCanConfig{}, f, std::make_unique<testing::SwitchableEndpoint>(bus.attach(), link), now_s);
+      if (!p.ok()) return R::failure(p.error());
+      return std::unique_ptr<Platform>(std::move(p).value());
+    };
+    auto log = [this](ReopeningPlatform::LogLevel, const std::string& line) { lines.push_back(line); };
+    boat = std::make_unique<ReopeningPlatform>("dronecan", build, /*reopen_s=*/2.0, log);
+    gps = Node::create(bus.attach(), 120, 0).value();
+    esc = Node::create(bus.attach(), 121, 0).value();
+    esc->subscribe(EscRawCommand::kDataTypeId, EscRawCommand::kSignature, [this](const Transfer& t) {
+      auto c = decode_esc_raw_command(t.payload);
+      if (c.ok()) commands.push_back(c.value());
+    });
+    esc->subscribe(NodeStatus::kDataTypeId, NodeStatus::kSignature,
+                   [this](const Transfer&) { ++heartbeats; });
+  }
+  // One loop tick: the GPS publishes a fix moving east at 1 m/s, the boat senses, the ESC node listens.
+  void tick(double now_s) {
+    GnssFix2 fix;
+    fix.latitude_deg_1e8 = static_cast<int64_t>(kLat * 1e8);
+    fix.longitude_deg_1e8 = static_cast<int64_t>(kLon * 1e8);
+    fix.ned_velocity_mps = {0.0f, 1.0f, 0.0f};
+    fix.status = GnssFix2::k3dFix;
+    if (!link.down) {
+      ASSERT_TRUE(gps->publish(fix).ok());
+    }
+    boat->sense(now_s);
+    esc->spin(static_cast<uint64_t>(now_s * 1e6), 0);
+  }
+
+  LoopbackBus bus;
+  testing::SwitchableLink link;
+  std::unique_ptr<ReopeningPlatform> boat;
+  std::unique_ptr<Node> gps;
+  std::unique_ptr<Node> esc;
+  std::vector<EscRawCommand> commands;
+  int heartbeats = 0;
+  std::vector<std::string> lines;
+};
+
+// Tests the whole cycle: moving; the interface down (failed, not reduced movement; moves refused; nothing
+// sent; loss and reopen failure logged once each); the interface up again (a new node after
+// dronecan.reopen_s, NodeStatus and RawCommand on the bus again, moving again).
+TEST_F(DroneCanReopenTest, InterfaceDownAndUpRecoversFully) {
+  tick(0.0);
+  tick(0.1);
+  ASSERT_EQ(boat->status(), kStatusOk);
+  ASSERT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kMoving);
+  tick(0.2);
+  ASSERT_FALSE(commands.empty());
+  EXPECT_GT(commands.back().cmd[0], 0);
+
+  link.down = true;
+  tick(0.3);
+  EXPECT_FALSE(boat->built());
+  EXPECT_EQ(boat->status(), kStatusFailed);
+  EXPECT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kError);
+  const int attempts = link.send_attempts;
+  for (double now = 0.4; now < 5.0; now += 0.1) tick(now);
+  EXPECT_EQ(link.send_attempts, attempts) << "nothing is commanded while the interface is down";
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[1],
+            "hal=dronecan: device lost: write to 'loop0' failed: Network is down (status failed; reopening "
+            "every 2 s)");
+  EXPECT_EQ(
+      lines[2],
+      "hal=dronecan: CAN interface 'loop0' is down (ip link set loop0 up) (status failed; reopening every "
+      "2 s)");
+
+  link.down = false;
+  commands.clear();
+  const int heartbeats_before = heartbeats;
+  for (double now = 5.0; now < 7.0 && !boat->built(); now += 0.1) tick(now);
+  ASSERT_TRUE(boat->built());
+  EXPECT_EQ(lines.back(), "hal=dronecan: devices reopened after 2 failed attempts");
+  EXPECT_GT(heartbeats, heartbeats_before) << "the new node publishes NodeStatus at once";
+  ASSERT_FALSE(commands.empty());
+  EXPECT_EQ(commands.back().cmd, (std::vector<int16_t>{0, 0})) << "a new backend starts neutral";
+  const double now = 6.5;
+  tick(now);
+  EXPECT_EQ(boat->status(), kStatusOk);
+  EXPECT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kMoving);
+  tick(now + 0.1);
+  EXPECT_GT(commands.back().cmd[0], 0);
+}
+
+}  // namespace
+}  // namespace flotilla::hal::dronecan
