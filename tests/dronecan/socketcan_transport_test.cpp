@@ -6,21 +6,12 @@
 #include <sys/socket.h>
 
 #include "kb/unique_fd.h"
+#include "tests/dronecan/vcan.h"
 
 namespace flotilla::hal::dronecan {
 namespace {
 
-constexpr const char* kInterface = "vcan0";
-
-bool have_vcan() {
-  UniqueFd probe(::socket(PF_CAN, SOCK_RAW, CAN_RAW));
-  return probe.get() >= 0 && ::if_nametoindex(kInterface) != 0;
-}
-
-#define REQUIRE_VCAN()                                \
-  if (!have_vcan())                                   \
-  GTEST_SKIP() << "no SocketCAN or no " << kInterface \
-               << " on this kernel (runs in the VM test: ip link add vcan0 type vcan)"
+using testing::kInterface;
 
 // Tests that opening a missing interface fails with a message naming it (or naming missing SocketCAN).
 TEST(SocketCanTransport, OpenMissingInterfaceFailsWithMessage) {

@@ -21,20 +21,12 @@
 #include "hal/dronecan/socketcan_transport.h"
 #include "hal/reopening_platform.h"
 #include "kb/unique_fd.h"
+#include "tests/dronecan/vcan.h"
 
 namespace flotilla::hal::dronecan {
 namespace {
 
-constexpr const char* kInterface = "vcan0";
-
-bool have_vcan() {
-  UniqueFd probe(::socket(PF_CAN, SOCK_RAW, CAN_RAW));
-  return probe.get() >= 0 && ::if_nametoindex(kInterface) != 0;
-}
-
-#define REQUIRE_VCAN() \
-  if (!have_vcan())    \
-  GTEST_SKIP() << "no SocketCAN or no " << kInterface << " on this kernel (scripts/vmtest runs these in a VM)"
+using testing::kInterface;
 
 void run(const std::string& command) {
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
@@ -124,7 +116,7 @@ TEST(CanLossVm, DeletedInterfaceIsLostAndReopenable) {
 class PlatformLossVm : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have_vcan()) GTEST_SKIP() << "no SocketCAN or no vcan0 (scripts/vmtest runs these in a VM)";
+    REQUIRE_VCAN();
     restore.emplace();
     auto f = EnuFrame::create(GeoPoint{47.443321, -122.298765, 0.0});
     ASSERT_TRUE(f.ok());

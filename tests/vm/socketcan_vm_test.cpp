@@ -22,20 +22,12 @@
 #include "hal/dronecan/node_status.h"
 #include "hal/dronecan/socketcan_transport.h"
 #include "kb/unique_fd.h"
+#include "tests/dronecan/vcan.h"
 
 namespace flotilla::hal::dronecan {
 namespace {
 
-constexpr const char* kInterface = "vcan0";
-
-bool have_vcan() {
-  UniqueFd probe(::socket(PF_CAN, SOCK_RAW, CAN_RAW));
-  return probe.get() >= 0 && ::if_nametoindex(kInterface) != 0;
-}
-
-#define REQUIRE_VCAN() \
-  if (!have_vcan())    \
-  GTEST_SKIP() << "no SocketCAN or no " << kInterface << " on this kernel (scripts/vmtest runs these in a VM)"
+using testing::kInterface;
 
 std::unique_ptr<SocketCanTransport> open_vcan(const std::vector<CanFilter>& filters = {}) {
   auto t = SocketCanTransport::open(kInterface, filters);
