@@ -43,9 +43,9 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
                                 std::unique_ptr<Algorithm>& out) {
   std::unique_ptr<FormationAlgorithm> a(new FormationAlgorithm());
   a->kind_ = kind;
-  if (Status s =
-          check_known_args(args, {"vip", "photographer", "protectors", "buffer", "distance", "assign",
-                                  "hysteresis", "predict_s", "detect_range", "tolerance", "clearance"});
+  if (Status s = check_known_args(
+          args, {"vip", "photographer", "protectors", "buffer", "distance", "assign", "hysteresis",
+                 "predict_s", "detect_range", "detect_from", "idle", "tolerance", "clearance"});
       !s.ok()) {
     return s;
   }
@@ -72,6 +72,16 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     double range = 0;
     if (Status s = read_double(args, "detect_range", 0.001, kMaxDetectRangeM, range); !s.ok()) return s;
     a->detect_range_m_ = range;
+  }
+  if (auto it = args.find("detect_from"); it != args.end()) {
+    if (it->second != "team" && it->second != "vip")
+      return Status::error("detect_from: \"" + it->second + "\" must be team or vip");
+    a->detect_from_vip_only_ = it->second == "vip";
+  }
+  if (auto it = args.find("idle"); it != args.end()) {
+    if (it->second != "ring" && it->second != "hold")
+      return Status::error("idle: \"" + it->second + "\" must be ring or hold");
+    a->idle_hold_ = it->second == "hold";
   }
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "clearance", 0.0, 100.0, a->clearance_m_); !s.ok()) return s;
@@ -144,7 +154,7 @@ bool FormationAlgorithm::update_protecting(kb::KnowledgeBase& kb, const Eigen::V
   // formation flap between the guard ring and the line.
   const double range = *detect_range_m_ + (protecting_ ? params_.buffer_m : 0.0);
   double nearest = (*photographer_m - vip_m).norm();
-  for (std::size_t i = 0; i < protector_view_.size(); ++i) {
+  for (std::size_t i = 0; i < protector_view_.size() && !detect_from_vip_only_; ++i) {
     if (auto p = protector_view_.position_m(kb, i))
       nearest = std::min(nearest, (*photographer_m - *p).norm());
   }
@@ -180,6 +190,7 @@ int FormationAlgorithm::choose_slot(AlgorithmContext& ctx, const Eigen::Vector2d
 void FormationAlgorithm::execute(AlgorithmContext& ctx) {
   const hal::Pose pose = ctx.platform.pose();
   if (!altitude_m_) altitude_m_ = pose.position.z();
+  if (!start_m_) start_m_ = pose.position;
   if (!checked_member_ || (self_index_ && protectors_[*self_index_] != ctx.agent_id)) {
     checked_member_ = true;
     self_index_.reset();
@@ -211,9 +222,15 @@ void FormationAlgorithm::execute(AlgorithmContext& ctx) {
       formed = true;
     }
   }
+  const Eigen::Vector2d own = pose.position.head<2>();
+  if (!formed && idle_hold_) {
+    // GAMS: a protector stays where it started until it knows whom to block.
+    (void)ctx.platform.move_to(*start_m_, tolerance_m_);
+    publish(ctx, -1, false);
+    return;
+  }
   if (!formed) guard_ring(*vip);
 
-  const Eigen::Vector2d own = pose.position.head<2>();
   const int slot = choose_slot(ctx, own);
   if (slot >= 0) {
     const Eigen::Vector2d s = traffic_.steer(ctx, own, slots_[static_cast<std::size_t>(slot)]);

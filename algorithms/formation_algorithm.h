@@ -16,6 +16,9 @@
 ///                     photographer's agent.{id}.time, or by this agent's clock if that is unset)
 ///   detect_range=inf  m, (0, 1e6]: protect only once the photographer is within this distance of the VIP or
 ///                     of any protector; stop again when it is farther than detect_range + buffer from all
+///   detect_from=team  team (the VIP or any protector) or vip (the VIP only, as in the paper)
+///   idle=ring         while not protecting: ring (hold the guard ring below) or hold (stay where the
+///                     algorithm started, as GAMS protectors do until the photographer is known)
 ///   tolerance=1       m, arrival radius passed to move_to, [0.01, 1000]
 ///   clearance=1.5     m, [0, 100]: keep this far from the VIP and the photographer, and
 ///                     min(clearance, buffer/2) from every other protector (CollisionAvoider,
@@ -24,7 +27,8 @@
 /// Each tick: read the VIP's, the photographer's and the protectors' positions from the KB (this agent's own
 /// from platform.pose()), compute the slots, choose this agent's slot, move_to it (keeping the altitude the
 /// vehicle had when the algorithm started) by a path that steers clear of the other vehicles. While not
-/// protecting (photographer unknown, out of detect_range, or on top of the VIP) protectors hold a GUARD RING:
+/// protecting (photographer unknown, out of detect_range, or on top of the VIP) protectors hold a GUARD RING
+/// (idle=ring) or their start position (idle=hold). The guard ring:
 /// slot i at angle 2*pi*i/n (from east) on a circle of radius max(buffer, n*buffer/(2*pi)) around the VIP,
 /// chosen the same way (static or dynamic). If the VIP's position is unknown the protector holds where it is.
 /// Publishes agent.{id}.slot (int, -1 when none) and agent.{id}.protecting (0/1), each written only when it
@@ -86,7 +90,10 @@ class FormationAlgorithm final : public Algorithm {
   SlotAssignMode assign_ = SlotAssignMode::kStatic;
   double hysteresis_m_ = kDefaultSlotHysteresisM;
   double predict_s_ = 0.0;
-  std::optional<double> detect_range_m_;  // nullopt: infinite
+  std::optional<double> detect_range_m_;    // nullopt: infinite
+  bool detect_from_vip_only_ = false;       // detect_from=vip
+  bool idle_hold_ = false;                  // idle=hold
+  std::optional<Eigen::Vector3d> start_m_;  // where the algorithm started (idle=hold)
   double tolerance_m_ = 1.0;
   double clearance_m_ = kDefaultClearanceM;
   std::vector<std::string> protectors_;

@@ -73,8 +73,10 @@ void MissionOutcomeAccumulator::record_collisions(double t_s, const std::vector<
       if (colliding && !colliding_[pair]) {
         ++outcome_.collision_count;
         take_earliest(outcome_.first_collision_s, t_s);
-        take_earliest(outcome_.first_failure_s, t_s);
-        outcome_.failed = true;
+        if (params_.collisions_fail) {
+          take_earliest(outcome_.first_failure_s, t_s);
+          outcome_.failed = true;
+        }
       }
       colliding_[pair] = colliding;
     }

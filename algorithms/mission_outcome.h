@@ -37,12 +37,15 @@ struct MissionOutcomeParams {
   double exposure_s = kDefaultExposureS;                     ///< [0, 3600] s; 0: any exposed tick fails
   double protector_radius_m = kDefaultProtectorRadiusM;      ///< [0, 1000] m
   double collision_distance_m = kDefaultCollisionDistanceM;  ///< [0, 1000] m; 0 disables collisions
+  /// Whether a collision fails the mission. When false collisions are still counted (collision_count,
+  /// first_collision_s, min_separation_m) but only the picture decides (the paper scores line of sight only).
+  bool collisions_fail = true;
 };
 
 /// The figures accumulated so far.
 struct MissionOutcome {
-  bool failed = false;                             ///< a picture was taken or a collision happened
-  std::optional<double> first_failure_s;           ///< earliest of the two times below
+  bool failed = false;                    ///< a picture was taken, or a collision happened (if scored)
+  std::optional<double> first_failure_s;  ///< earliest of the two times below (collisions only if scored)
   std::optional<double> first_exposure_failure_s;  ///< when the first exposure run reached exposure_s
   std::optional<double> first_collision_s;         ///< first tick with two vehicles too close
   std::size_t ticks = 0;                           ///< ticks accepted

@@ -93,6 +93,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", with(formation_args(), "predict_s", "-1"), "predict_s"},
                       BadArgsCase{"line", with(formation_args(), "detect_range", "0"), "detect_range"},
                       BadArgsCase{"line", with(formation_args(), "tolerance", "x"), "tolerance"},
+                      BadArgsCase{"line", with(formation_args(), "detect_from", "any"), "detect_from"},
+                      BadArgsCase{"line", with(formation_args(), "idle", "wander"), "idle"},
                       BadArgsCase{"line", with(formation_args(), "hysteresis", "-1"), "hysteresis"},
                       BadArgsCase{"line", formation_args("p0,p1,p0"), "protectors"},
                       BadArgsCase{"line", formation_args("p0,vip"), "protectors"},
@@ -263,6 +265,53 @@ TEST(FormationAlgorithm, DetectRangeGatesProtection) {
   const Eigen::Vector2d protecting = tick(kb, p);
   EXPECT_EQ(kb.get_int("agent.p0.protecting"), 1);
   EXPECT_LT((protecting - Eigen::Vector2d(4.0, 5.0)).norm(), 1e-9);  // the middle point
+}
+
+// Tests detect_from=vip: a photographer near a protector but beyond detect_range of the VIP is not detected
+// (with the default detect_from=team it is, as DetectRangeGatesProtection shows).
+TEST(FormationAlgorithm, DetectFromVipIgnoresProtectorsProximity) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", {8.0, 10.0});  // 12.8 m from the VIP, 9.4 m from p0
+  Protector p{"p0", RecordingPlatform({0.0, 5.0, 0.0}),
+              make("line", with(with(formation_args("p0"), "detect_range", "10"), "detect_from", "vip"))};
+  tick(kb, p);
+  EXPECT_EQ(kb.get_int("agent.p0.protecting"), 0);
+  put_location(kb, "cam", {6.0, 6.0});  // 8.5 m from the VIP
+  tick(kb, p);
+  EXPECT_EQ(kb.get_int("agent.p0.protecting"), 1);
+}
+
+// Tests idle=hold (GAMS): until detection a protector stays where it started, not on the guard ring.
+TEST(FormationAlgorithm, IdleHoldKeepsTheStartUntilDetection) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", {40.0, 0.0});
+  Protector p{"p0", RecordingPlatform({-3.0, 4.0, 0.0}),
+              make("line", with(with(formation_args("p0"), "detect_range", "10"), "idle", "hold"))};
+  EXPECT_LT((tick(kb, p) - Eigen::Vector2d(-3.0, 4.0)).norm(), 1e-9);
+  EXPECT_EQ(slot_of(kb, "p0"), -1);
+  p.platform.place({-2.0, 4.0, 0.0});  // drifted: it goes back to where it started
+  EXPECT_LT((tick(kb, p) - Eigen::Vector2d(-3.0, 4.0)).norm(), 1e-9);
+  put_location(kb, "cam", {6.0, 0.0});
+  EXPECT_LT((tick(kb, p) - Eigen::Vector2d(3.0, 0.0)).norm(), 1e-9);  // detected: the middle point
+  EXPECT_EQ(slot_of(kb, "p0"), 0);
+}
+
+// Tests the GAMS side order (ZoneCoverage::line_formation, whose x is latitude): slot 1 is on P0's left and
+// slot 2 on its right for an observer at P0 looking at the VIP.
+TEST(FormationAlgorithm, LineSideOrderIsGams) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", {0.0, 20.0});  // due north: P0 at (0, 10) looks south at the VIP
+  Protector p0{"p0", RecordingPlatform({0.0, 10.0, 0.0}), make("line", formation_args())};
+  Protector p1{"p1", RecordingPlatform({0.0, 10.0, 0.0}), make("line", formation_args())};
+  Protector p2{"p2", RecordingPlatform({0.0, 10.0, 0.0}), make("line", formation_args())};
+  const Eigen::Vector2d s0 = tick(kb, p0), s1 = tick(kb, p1), s2 = tick(kb, p2);
+  EXPECT_LT((s0 - Eigen::Vector2d(0.0, 10.0)).norm(), 1e-9);
+  // Looking south, left is east.
+  EXPECT_GT(s1.x(), s0.x() + 1.0);
+  EXPECT_LT(s2.x(), s0.x() - 1.0);
 }
 
 }  // namespace

@@ -126,6 +126,24 @@ TEST(MissionOutcome, CollisionIsFailureCountedOncePerContact) {
   EXPECT_FALSE(out.first_exposure_failure_s.has_value());  // the protector at (9.5,0) still blocks
 }
 
+// Tests collisions_fail = false (the paper's scoring): the same contacts are counted, but do not fail.
+TEST(MissionOutcome, UnscoredCollisionsAreCountedButDoNotFail) {
+  MissionOutcomeParams params;
+  params.collisions_fail = false;
+  MissionOutcomeAccumulator acc = make_accumulator(params);
+  for (int k = 0; k <= 40; ++k) {
+    const bool touching = (k >= 20 && k < 25) || k == 30;
+    const std::vector<Eigen::Vector2d> protectors = {touching ? Eigen::Vector2d(9.5, 0.0) : kBlocking};
+    ASSERT_TRUE(acc.add_tick(k / 10.0, kPhotographer, kVip, protectors).ok());
+  }
+  const MissionOutcome& out = acc.outcome();
+  EXPECT_FALSE(out.failed);
+  EXPECT_FALSE(out.first_failure_s.has_value());
+  EXPECT_DOUBLE_EQ(*out.first_collision_s, 2.0);
+  EXPECT_EQ(out.collision_count, 2u);
+  EXPECT_DOUBLE_EQ(out.min_separation_m, 0.5);
+}
+
 // Tests that another (non-formation) vehicle can collide, but does not block the line of sight.
 TEST(MissionOutcome, OtherVehiclesCollideButDoNotBlock) {
   MissionOutcomeAccumulator acc = make_accumulator();

@@ -230,6 +230,59 @@ TEST(Attribution, RecoversAKnownEffect) {
   EXPECT_NE(attribution_csv(a).find("term,beta,se,z,p\n"), std::string::npos);
 }
 
+// A campaign whose failures depend on x only (log-odds 4x - 1), with `noise` further pure-noise inputs.
+TrialTable effect_of_x(uint64_t trials, size_t noise) {
+  CounterRng rng(17);
+  TrialTable t;
+  t.input_names = {"x"};
+  for (size_t j = 0; j < noise; ++j) t.input_names.push_back("n" + std::to_string(j));
+  for (uint64_t i = 0; i < trials; ++i) {
+    TrialRecord r;
+    r.trial = i;
+    const double x = rng.uniform01(i, 0) * 2 - 1;
+    r.inputs = {{"x", std::to_string(x)}};
+    for (size_t j = 0; j < noise; ++j)
+      r.inputs.emplace_back(t.input_names[j + 1],
+                            std::to_string(rng.uniform01(i, static_cast<uint32_t>(j + 1))));
+    r.outcome = rng.uniform01(i, 99) < 1 / (1 + std::exp(-(4 * x - 1))) ? TrialOutcome::kFailure
+                                                                        : TrialOutcome::kSuccess;
+    t.rows.push_back(r);
+  }
+  return t;
+}
+
+// Tests --inputs: only the named columns enter the model; an unknown name is refused naming it.
+TEST(Attribution, UsesOnlyTheNamedInputs) {
+  const TrialTable t = effect_of_x(400, 2);
+  AttributionOptions only_noise;
+  only_noise.inputs = {"n0"};
+  only_noise.full = true;
+  AttributionResult a;
+  ASSERT_TRUE(attribute_failures(t, only_noise, a).ok());
+  for (const std::string& name : a.fit.names) EXPECT_EQ(name.find('x'), std::string::npos) << name;
+  AttributionOptions unknown;
+  unknown.inputs = {"x", "theta9"};
+  const Status s = attribute_failures(t, unknown, a);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("theta9"), std::string::npos) << s.message();
+}
+
+// Tests the trust guard: a full model of many noise inputs on few trials is flagged (few events per term,
+// in-sample AUC far above the cross-validated one); the true one-input model on many trials is not.
+TEST(Attribution, SaysWhenAFitIsNotToBeTrusted) {
+  AttributionOptions full;
+  full.full = true;
+  AttributionResult overfit;
+  ASSERT_TRUE(attribute_failures(effect_of_x(80, 5), full, overfit).ok());
+  EXPECT_FALSE(overfit.distrust.empty());
+  EXPECT_NE(attribution_text(overfit).find("NOT TO BE TRUSTED"), std::string::npos);
+  AttributionOptions x_only;
+  x_only.inputs = {"x"};
+  AttributionResult sound;
+  ASSERT_TRUE(attribute_failures(effect_of_x(1000, 0), x_only, sound).ok());
+  EXPECT_TRUE(sound.distrust.empty()) << sound.distrust.front();
+}
+
 // Tests that attribution refuses a campaign with a single outcome class.
 TEST(Attribution, NeedsBothOutcomes) {
   TrialTable t;

@@ -233,7 +233,7 @@ class CpuHog {
 // trials at --jobs 1 on a quiet machine and at --jobs 2 beside two processes spinning on both cores give
 // identical rows: outcome, first_failure_s, every figure and the digest of every truth sample.
 TEST(CampaignE2e, TrialsRepeatBitForBitAcrossJobsAndLoad) {
-  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/table1/tight-short.conf";
+  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/boats/tight-short.conf";
   auto args = [&](const std::string& out, const char* jobs) {
     return std::vector<std::string>{"verify", scenario, "--out",  out,  "--trials", "20",
                                     "--jobs", jobs,     "--seed", "13", "--set",    "mission.duration_s=100"};

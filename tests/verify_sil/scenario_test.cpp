@@ -5,7 +5,10 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
+#include <set>
 
+#include "verify/sil/derived_inputs.h"
 #include "verify/sil/trial_setup.h"
 
 namespace flotilla::verify {
@@ -111,6 +114,96 @@ TEST(Scenario, ResolvesPolarStarts) {
   std::vector<ResolvedVehicle> v;
   ASSERT_TRUE(resolve_vehicles(s, in, v).ok());
   EXPECT_EQ(v[1].settings.at("sim.start"), "10.000,25.000");
+}
+
+// Tests that an input's spec may use an earlier input ("between 5 m and the photographer's start"), and that
+// a later or undeclared one is refused at check time.
+TEST(Scenario, InputSpecsMayUseEarlierInputs) {
+  std::vector<std::string> errors;
+  Scenario s = parse(
+      "input.far = uniform(20, 40)\ninput.near = uniform(5, ${far})\nvehicle.a.sim.start = 0,0\n", errors);
+  ASSERT_TRUE(errors.empty());
+  ASSERT_TRUE(check_scenario(s).ok());
+  for (uint64_t trial = 0; trial < 200; ++trial) {
+    TrialInputs in;
+    ASSERT_TRUE(draw_trial_inputs(s, 3, trial, in).ok());
+    const double far = in.values[0].second.number, near = in.values[1].second.number;
+    EXPECT_GT(near, 5.0);
+    EXPECT_LT(near, far);
+  }
+  std::vector<InputSpec> specs;
+  const Status fixed = scenario_input_specs(s, specs);  // importance sampling needs fixed bounds
+  ASSERT_FALSE(fixed.ok());
+  EXPECT_NE(fixed.message().find("input.near"), std::string::npos) << fixed.message();
+
+  Scenario later = parse(
+      "input.near = uniform(5, ${far})\ninput.far = uniform(20, 40)\nvehicle.a.sim.start = 0,0\n", errors);
+  const Status st = check_scenario(later);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("input.near"), std::string::npos) << st.message();
+}
+
+// Tests mission.protector_count: only the first N protectors are launched and ${protectors} lists them.
+TEST(Scenario, ProtectorCountLaunchesTheFirstN) {
+  std::vector<std::string> errors;
+  Scenario s = parse(
+      "input.n = int(1, 3)\nmission.protector_count = ${n}\n"
+      "vehicle.vip.role = vip\nvehicle.vip.sim.start = 0,0\n"
+      "role.protector.algorithm.args.protectors = ${protectors}\n"
+      "vehicle.a.role = protector\nvehicle.b.role = protector\nvehicle.c.role = protector\n"
+      "vehicle.c.start_polar = vip,0,3\n",
+      errors);
+  ASSERT_TRUE(errors.empty()) << errors.front();
+  ASSERT_TRUE(check_scenario(s).ok());
+  std::set<size_t> seen;
+  for (uint64_t trial = 0; trial < 30; ++trial) {
+    TrialInputs in;
+    ASSERT_TRUE(draw_trial_inputs(s, 1, trial, in).ok());
+    const auto n = static_cast<size_t>(in.values[0].second.number);
+    std::vector<ResolvedVehicle> v;
+    ASSERT_TRUE(resolve_vehicles(s, in, v).ok());
+    ASSERT_EQ(v.size(), 1 + n);
+    const std::string expected = std::string("a,b,c").substr(0, 2 * n - 1);
+    for (size_t i = 1; i < v.size(); ++i) EXPECT_EQ(v[i].settings.at("algorithm.args.protectors"), expected);
+    seen.insert(n);
+  }
+  EXPECT_EQ(seen.size(), 3u);
+
+  Scenario too_many = parse("mission.protector_count = 2\nvehicle.a.role = protector\n", errors);
+  TrialInputs in;
+  ASSERT_TRUE(draw_trial_inputs(too_many, 1, 0, in).ok());
+  std::vector<ResolvedVehicle> v;
+  const Status st = resolve_vehicles(too_many, in, v);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("mission.protector_count"), std::string::npos) << st.message();
+}
+
+// Tests the paper's derived inputs: P0's and P1's distance from the VIP, angle from the photographer's
+// bearing, and P0's side, from the start positions; and that an input may not take a derived name.
+TEST(Scenario, DerivedInputsFromStartPositions) {
+  std::vector<ResolvedVehicle> v = {{"vip", "vip", {{"sim.start", "0.000,0.000"}}},
+                                    {"cam", "photographer", {{"sim.start", "0.000,30.000"}}},
+                                    {"p0", "protector", {{"sim.start", "3.000,4.000"}}},
+                                    {"p1", "protector", {{"sim.start", "0.000,-2.000"}}},
+                                    {"p2", "protector", {{"sim.start", "1.000,1.000"}}}};
+  std::vector<std::pair<std::string, std::string>> d;
+  ASSERT_TRUE(compute_derived_inputs(v, d).ok());
+  std::map<std::string, std::string> m(d.begin(), d.end());
+  EXPECT_EQ(m["n_p"], "3");
+  EXPECT_EQ(m["dist0"], "5.0000");
+  EXPECT_EQ(m["dist1"], "2.0000");
+  EXPECT_NEAR(std::stod(m["theta0"]), 36.8699, 1e-3);  // atan(3/4) off north
+  EXPECT_EQ(m["theta1"], "180.0000");
+  EXPECT_EQ(m["side0"], "right");  // east of a photographer due north, looking from the VIP
+  v.resize(3);
+  EXPECT_FALSE(compute_derived_inputs(v, d).ok());
+
+  std::vector<std::string> errors;
+  Scenario s = parse(
+      "mission.derived_inputs = true\ninput.theta0 = uniform(0,1)\nvehicle.a.sim.start = 0,0\n", errors);
+  const Status st = check_scenario(s);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("derived"), std::string::npos) << st.message();
 }
 
 }  // namespace

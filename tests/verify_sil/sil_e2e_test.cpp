@@ -154,7 +154,7 @@ TEST(SilE2E, SigkillOfLauncherLeavesNoOrphans) {
 // a success or failure from the part that ran: outcome=error, status=error, exit 1 (issue 15, defect 19).
 TEST(SilE2E, SigkillOfAVehicleIsAnErrorNotAnOutcome) {
   const std::string dir = temp_dir();
-  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/table1/tight-short.conf";
+  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/boats/tight-short.conf";
   const std::string out = dir + "/cut";
   const std::string summary = dir + "/stdout.txt";
   pid_t launcher = fork();
@@ -254,7 +254,7 @@ std::string field(const std::string& out, const std::string& name) {
 // byte-identical recordings (merged poses, every vehicle's poses and knowledge deltas) and the same digest.
 TEST(SilE2E, SameTrialRepeatsByteForByte) {
   const std::string dir = temp_dir();
-  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/table1/tight-short.conf";
+  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/boats/tight-short.conf";
   std::string outs[2];
   for (int i = 0; i < 2; ++i) {
     int code = 0;

@@ -1,5 +1,6 @@
 #include "verify/campaign/attribution.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -35,8 +36,18 @@ Status attribute_failures(const TrialTable& table, const AttributionOptions& opt
     if (r.outcome != TrialOutcome::kError) used.push_back(&r);
   }
   if (used.size() < 2) return Status::error("attribution needs at least 2 trials that are not errors");
+  for (const std::string& name : options.inputs) {
+    if (std::find(table.input_names.begin(), table.input_names.end(), name) == table.input_names.end()) {
+      std::string known;
+      for (const std::string& n : table.input_names) known += (known.empty() ? "" : ",") + n;
+      return Status::error("--inputs: no input column \"" + name + "\" (the trials have " + known + ")");
+    }
+  }
   std::vector<InputColumn> columns;
   for (size_t i = 0; i < table.input_names.size(); ++i) {
+    if (!options.inputs.empty() &&
+        std::find(options.inputs.begin(), options.inputs.end(), table.input_names[i]) == options.inputs.end())
+      continue;
     InputColumn c;
     c.name = table.input_names[i];
     for (const TrialRecord* r : used) {
@@ -84,6 +95,16 @@ Status attribute_failures(const TrialTable& table, const AttributionOptions& opt
   } else {
     out.cv_error = cv.error();
   }
+  if (out.fit.method == FitMethod::kFirth || out.fit.separation_detected)
+    out.distrust.push_back("separation: some terms predict the outcome (almost) perfectly");
+  if (out.cv_auc && out.in_sample_auc - *out.cv_auc > kMaxAucOptimism)
+    out.distrust.push_back("overfitting: in-sample AUC " + g(out.in_sample_auc) + " vs cross-validated " +
+                           g(*out.cv_auc));
+  const double events = static_cast<double>(std::min(out.failures, out.rows - out.failures));
+  const double terms = static_cast<double>(std::max<size_t>(1, out.fit.names.size() - 1));
+  if (events / terms < kMinEventsPerTerm)
+    out.distrust.push_back("few events: " + g(events) + " of the rarer outcome for " + g(terms) +
+                           " terms (under " + g(kMinEventsPerTerm) + " per term)");
   return Status();
 }
 
@@ -120,6 +141,13 @@ std::string attribution_text(const AttributionResult& r) {
          (r.fit.method == FitMethod::kFirth ? " (Firth penalized estimates shown)" : "") + "\n";
   } else if (!r.fit.warning.empty()) {
     o += "WARNING: " + r.fit.warning + "\n";
+  }
+  if (r.distrust.empty()) {
+    o += "fit: no sign of separation or overfitting\n";
+  } else {
+    o += "fit: NOT TO BE TRUSTED:";
+    for (size_t i = 0; i < r.distrust.size(); ++i) o += (i ? "; " : " ") + r.distrust[i];
+    o += "\n";
   }
   return o;
 }

@@ -18,11 +18,17 @@ namespace flotilla::verify {
 
 /// How to attribute.
 struct AttributionOptions {
-  bool full = false;        ///< keep every term (no backward elimination)
-  size_t folds = 5;         ///< cross-validation folds, >= 2
-  uint64_t seed = 1;        ///< fold assignment seed
-  double threshold = 0.05;  ///< backward elimination p-value threshold, in (0, 1)
+  bool full = false;                ///< keep every term (no backward elimination)
+  size_t folds = 5;                 ///< cross-validation folds, >= 2
+  uint64_t seed = 1;                ///< fold assignment seed
+  double threshold = 0.05;          ///< backward elimination p-value threshold, in (0, 1)
+  std::vector<std::string> inputs;  ///< the input columns to use (--inputs, attribute.inputs); empty: all
 };
+
+/// Below this many events (the rarer outcome) per model term a logistic fit is not to be trusted.
+inline constexpr double kMinEventsPerTerm = 10;
+/// An in-sample AUC more than this above the cross-validated one means the model fits noise.
+inline constexpr double kMaxAucOptimism = 0.05;
 
 /// The fitted model and its scores.
 struct AttributionResult {
@@ -35,11 +41,15 @@ struct AttributionResult {
   std::string cv_error;                  ///< why not
   std::vector<double> scores;            ///< per trial: out-of-fold probability (in-sample when no CV)
   std::vector<bool> labels;              ///< per trial: failed
+  /// Why the fit is not to be trusted: separation, overfitting (in-sample AUC well above the
+  /// cross-validated one), too few events per term. Empty: no reason found.
+  std::vector<std::string> distrust;
 };
 
-/// Builds the input columns from the rows (numeric when every value is a finite number, else categorical),
-/// fits, eliminates unless options.full, and scores. Fails when fewer than 2 rows remain, only one outcome
-/// class is present, or the fit fails (the message is the fit's, e.g. dependent columns).
+/// Builds the input columns from the rows (numeric when every value is a finite number, else categorical;
+/// only options.inputs when given, failing on a name the table lacks), fits, eliminates unless options.full,
+/// and scores. Fails when fewer than 2 rows remain, only one outcome class is present, or the fit fails (the
+/// message is the fit's, e.g. dependent columns).
 [[nodiscard]] Status attribute_failures(const TrialTable& table, const AttributionOptions& options,
                                         AttributionResult& out);
 

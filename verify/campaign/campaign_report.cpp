@@ -41,6 +41,7 @@ struct Campaign {
   TrialTable table;
   CampaignState state;
   CampaignIntervals intervals;
+  Scenario scenario;  // as the campaign ran it (empty if it can no longer be read)
 };
 
 Status load(const std::string& dir, Campaign& c) {
@@ -58,6 +59,10 @@ Status load(const std::string& dir, Campaign& c) {
   c.state = c.params.shard == "0/1" ? decide(c.table.rows, c.rule)
                                     : tally_rows(c.table.rows, c.rule.errors_as_failures, c.rule.importance);
   c.intervals = campaign_intervals(c.state, c.rule.confidence);
+  // For attribute.inputs and the paper's figure; a scenario that cannot be read any more leaves them out.
+  std::vector<std::string> errors;
+  load_scenario(c.params.scenario_path, c.params.sets, c.scenario, errors);
+  if (!errors.empty()) c.scenario = Scenario{};
   return Status();
 }
 
@@ -174,8 +179,12 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
 
   std::string o = "# Verification report\n\n";
   o += "## Table I: failure probability per condition\n\n";
+  bool any_paper = false;
+  for (const Campaign& c : campaigns) any_paper = any_paper || c.scenario.paper_failure_rate.has_value();
   o += "| condition | scenario | method | failure rate | CI | CI (Wilson) | trials | failures | errors | "
-       "decision |\n|---|---|---|---|---|---|---|---|---|---|\n";
+       "decision |";
+  o += any_paper ? " paper |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
+                 : "\n|---|---|---|---|---|---|---|---|---|---|\n";
   bool any_importance = false;
   for (const Campaign& c : campaigns) {
     const ProportionInterval& ci = c.intervals.of_estimate(c.state);
@@ -187,8 +196,22 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
         (c.rule.importance ? std::string("n/a")
                            : "[" + f4(c.intervals.wilson.lower) + ", " + f4(c.intervals.wilson.upper) + "]") +
         " | " + std::to_string(c.state.counted) + " | " + std::to_string(c.state.failures) + " | " +
-        std::to_string(c.state.errors) + " | " + c.state.decision() + " |\n";
+        std::to_string(c.state.errors) + " | " + c.state.decision() + " |";
+    if (any_paper) {
+      const auto& paper = c.scenario.paper_failure_rate;
+      o += " " +
+           (paper ? g4(*paper) +
+                        (c.scenario.paper_reference.empty() ? "" : " (" + c.scenario.paper_reference + ")")
+                  : std::string("-")) +
+           " |";
+    }
+    o += "\n";
   }
+  if (any_paper)
+    o +=
+        "\nThe paper column is the figure the scenario's paper.failure_rate quotes (docs/PAPER.md); with few "
+        "or no failures, compare the paper's figure with the upper end of the CI, the rate this campaign "
+        "can still not exclude.\n";
   o += "\nConfidence " + f4(campaigns.front().rule.confidence) +
        "; CI is Clopper-Pearson for crude Monte Carlo";
   if (any_importance)
@@ -222,7 +245,14 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
     }
     o += "### Table II: input attribution\n\n";
     AttributionResult a;
-    if (Status s = attribute_failures(c.table, AttributionOptions{}, a); !s.ok()) {
+    AttributionOptions attribution;
+    attribution.inputs = c.scenario.attribute_inputs;
+    if (!attribution.inputs.empty()) {
+      o += "Inputs (attribute.inputs):";
+      for (const std::string& name : attribution.inputs) o += " " + name;
+      o += ".\n\n";
+    }
+    if (Status s = attribute_failures(c.table, attribution, a); !s.ok()) {
       o += "Not available: " + s.message() + "\n\n";
       notes.push_back(c.name + ": attribution: " + s.message());
     } else {
@@ -238,6 +268,7 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
            (a.cv_auc ? f4(*a.cv_auc) : "n/a (" + a.cv_error + ")") + "; " + std::to_string(a.removed.size()) +
            " terms removed by backward elimination.";
       if (!a.fit.warning.empty()) o += " Warning: " + a.fit.warning + ".";
+      for (const std::string& why : a.distrust) o += " **Not to be trusted: " + why + ".**";
       o += "\n\n";
       const std::string roc_png = "figures/" + c.name + "-roc.png";
       if (Status rs = draw_roc(c, a, (base / roc_png).string()); rs.ok()) {

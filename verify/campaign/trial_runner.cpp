@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "verify/sil/derived_inputs.h"
 #include "verify/sil/fleet_launcher.h"
 #include "verify/sil/trial_setup.h"
 
@@ -44,16 +45,32 @@ TrialRecord run_trial(const Scenario& scenario, uint64_t seed, uint64_t trial, c
   const Status drawn = env.proposal != nullptr
                            ? draw_weighted_inputs(scenario, seed, trial, *env.proposal, inputs, r.weight)
                            : draw_trial_inputs(scenario, seed, trial, inputs);
+  // An error row still has every column (derived ones empty).
+  auto blank_derived = [&] {
+    if (!scenario.derived_inputs) return;
+    for (const std::string& name : derived_input_names()) r.inputs.emplace_back(name, "");
+  };
   if (Status s = drawn; !s.ok()) {
     for (const auto& [name, spec] : scenario.inputs) r.inputs.emplace_back(name, "");
+    blank_derived();
     r.error = "inputs: " + s.message();
     return r;
   }
   for (const auto& [name, v] : inputs.values) r.inputs.emplace_back(name, v.text());
   std::vector<ResolvedVehicle> vehicles;
   if (Status s = resolve_vehicles(scenario, inputs, vehicles); !s.ok()) {
+    blank_derived();
     r.error = "vehicles: " + s.message();
     return r;
+  }
+  if (scenario.derived_inputs) {
+    std::vector<std::pair<std::string, std::string>> derived;
+    if (Status s = compute_derived_inputs(vehicles, derived); !s.ok()) {
+      blank_derived();
+      r.error = s.message();
+      return r;
+    }
+    r.inputs.insert(r.inputs.end(), derived.begin(), derived.end());
   }
   const std::string dir = env.trials_dir + "/" + std::to_string(trial);
   std::error_code ec;

@@ -17,6 +17,7 @@
 #include "verify/campaign/progress_line.h"
 #include "verify/campaign/shard_merge.h"
 #include "verify/cli/sil_command.h"
+#include "verify/sil/derived_inputs.h"
 #include "verify/sil/fleet_launcher.h"
 #include "verify/sil/trial_setup.h"
 
@@ -333,6 +334,11 @@ int run_verify_command(const std::vector<std::string>& args) {
     std::vector<ResolvedVehicle> vehicles;
     Status s = draw_trial_inputs(config.scenario, seed, 0, inputs);
     if (s.ok()) s = resolve_vehicles(config.scenario, inputs, vehicles);
+    if (s.ok() && config.scenario.derived_inputs) {
+      std::vector<std::pair<std::string, std::string>> derived;
+      s = compute_derived_inputs(vehicles, derived);
+      if (!s.ok()) s = Status::error("mission.derived_inputs: " + s.message());
+    }
     if (s.ok()) errors = check_fleet_config(config.scenario, vehicles);
     if (!s.ok()) errors.push_back(s.message());
     for (const std::string& e : errors) std::fprintf(stderr, "flotilla verify: %s\n", e.c_str());
@@ -342,6 +348,9 @@ int run_verify_command(const std::vector<std::string>& args) {
   config.params.rule = rule.value().describe();
   config.params.shard = shard.text();
   for (const auto& [name, spec] : config.scenario.inputs) config.params.inputs.push_back(name);
+  if (config.scenario.derived_inputs) {
+    for (const std::string& name : derived_input_names()) config.params.inputs.push_back(name);
+  }
   install_interrupt_handler();
   Proposal proposal;
   if (importance) {
@@ -440,14 +449,32 @@ int run_merge_command(const std::vector<std::string>& args) {
   return st.check.stopped() ? 0 : 3;
 }
 
+namespace {
+
+// The scenario's attribute.inputs for the campaign in `dir` (empty when it has none or cannot be read).
+std::vector<std::string> scenario_attribute_inputs(const std::string& dir) {
+  CampaignParams params;
+  bool found = false;
+  if (!read_campaign_params(dir, params, found).ok() || !found) return {};
+  Scenario s;
+  std::vector<std::string> errors;
+  load_scenario(params.scenario_path, params.sets, s, errors);
+  return errors.empty() ? s.attribute_inputs : std::vector<std::string>{};
+}
+
+}  // namespace
+
 int run_attribute_command(const std::vector<std::string>& args) {
   constexpr const char* kUsage =
-      "usage: flotilla attribute DIR [--full] [--folds 5] [--seed S] [--threshold 0.05]\n"
+      "usage: flotilla attribute DIR [--full] [--folds 5] [--seed S] [--threshold 0.05] [--inputs A,B,..]\n"
       "Logistic regression of failure on DIR/trials.csv's inputs (standardised, with squares and pairwise\n"
       "products), backward elimination at --threshold unless --full, in-sample and stratified k-fold AUC.\n"
+      "--inputs: only these columns (default: the scenario's attribute.inputs, else every input column).\n"
+      "Says when the fit is not to be trusted (separation, overfitting, too few events per term).\n"
       "Writes DIR/attribution.csv (term,beta,se,z,p). Exit codes: 0 fitted, 1 cannot fit, 2 usage.\n";
   std::string dir;
   AttributionOptions options;
+  bool inputs_given = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     uint64_t u = 0;
@@ -461,6 +488,10 @@ int run_attribute_command(const std::vector<std::string>& args) {
       (a == "--folds" ? options.folds : options.seed) = u;
     } else if (a == "--threshold" && i + 1 < args.size()) {
       if (!parse_double(a, args[++i], options.threshold)) return 2;
+    } else if (a == "--inputs" && i + 1 < args.size()) {
+      std::stringstream list(args[++i]);
+      for (std::string name; std::getline(list, name, ',');) options.inputs.push_back(name);
+      inputs_given = true;
     } else if (!a.starts_with("-") && dir.empty()) {
       dir = a;
     } else {
@@ -478,6 +509,7 @@ int run_attribute_command(const std::vector<std::string>& args) {
                  s.ok() ? (dir + "/trials.csv: no trials or no inputs").c_str() : s.message().c_str());
     return s.ok() ? 1 : 2;
   }
+  if (!inputs_given) options.inputs = scenario_attribute_inputs(dir);
   AttributionResult r;
   if (Status s = attribute_failures(table, options, r); !s.ok()) {
     std::fprintf(stderr, "flotilla attribute: %s\n", s.message().c_str());

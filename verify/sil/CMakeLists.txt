@@ -3,6 +3,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(flotilla_sil STATIC
   fleet_launcher.cpp
   fleet_monitor.cpp
+  derived_inputs.cpp
   mission_scoring.cpp
   recording.cpp
   scenario.cpp

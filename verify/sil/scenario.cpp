@@ -6,6 +6,7 @@
 
 #include "daemon/config.h"
 #include "daemon/key_value_text.h"
+#include "verify/sil/derived_inputs.h"
 
 namespace flotilla::verify {
 namespace {
@@ -67,6 +68,41 @@ Status set_scenario_key(Scenario& s, Defaults& defaults, std::string_view key, s
   } else if (key == "mission.domain") {
     if (value.empty()) return Status::error("mission.domain: must not be empty");
     s.domain = value;
+  } else if (key == "mission.protector_count") {
+    if (value.find("${") == std::string_view::npos) {
+      double n = 0;
+      if (Status st = number(key, value, 0, 10000, n); !st.ok()) return st;
+      if (n != std::floor(n))
+        return Status::error(std::string(key) + ": " + std::string(value) + " is not an integer");
+    }
+    s.protector_count = value;
+  } else if (key == "mission.derived_inputs") {
+    if (value != "true" && value != "false")
+      return Status::error("mission.derived_inputs: expected true or false");
+    s.derived_inputs = value == "true";
+  } else if (key == "attribute.inputs") {
+    s.attribute_inputs.clear();
+    std::string item;
+    for (size_t i = 0; i <= value.size(); ++i) {
+      if (i == value.size() || value[i] == ',') {
+        while (!item.empty() && item.back() == ' ') item.pop_back();
+        if (item.empty()) return Status::error("attribute.inputs: an empty column name");
+        s.attribute_inputs.push_back(item);
+        item.clear();
+      } else if (value[i] != ' ' || !item.empty()) {
+        item += value[i];
+      }
+    }
+  } else if (key == "paper.failure_rate") {
+    double p = 0;
+    if (Status st = number(key, value, 0, 1, p); !st.ok()) return st;
+    s.paper_failure_rate = p;
+  } else if (key == "paper.reference") {
+    s.paper_reference = value;
+  } else if (key == "outcome.score_collisions") {
+    if (value != "true" && value != "false")
+      return Status::error("outcome.score_collisions: expected true or false");
+    s.outcome.collisions_fail = value == "true";
   } else if (key == "outcome.camera_range_m") {
     return number(key, value, 0.01, 1e6, s.outcome.camera_range_m);
   } else if (key == "outcome.exposure_s") {
@@ -135,7 +171,8 @@ Status set_scenario_key(Scenario& s, Defaults& defaults, std::string_view key, s
   } else {
     return Status::error(
         std::string(key) +
-        ": unknown scenario key (mission.*, outcome.*, input.*, defaults.*, role.ROLE.*, vehicle.ID.*)");
+        ": unknown scenario key (mission.*, outcome.*, input.*, attribute.inputs, paper.*, defaults.*, "
+        "role.ROLE.*, vehicle.ID.*)");
   }
   return Status();
 }
@@ -216,7 +253,27 @@ Status check_scenario(const Scenario& s) {
   if (s.vehicles.empty()) return Status::error("no vehicles (vehicle.ID.* keys)");
   int vips = 0, photographers = 0;
   std::map<std::string, std::string> declared;
-  for (const auto& [name, spec] : s.inputs) declared[name] = "0";
+  for (const auto& [name, spec] : s.inputs) {
+    if (name == kProtectorsName)
+      return Status::error("input.protectors: the name is reserved (${protectors})");
+    // An input's spec may use the inputs declared before it, e.g. uniform(5, ${photo_distance}).
+    std::string ignored;
+    if (Status st = substitute_inputs(spec, declared, ignored); !st.ok())
+      return Status::error("input." + name + ": " + st.message() + " before it");
+    declared[name] = "0";
+  }
+  {
+    std::string ignored;
+    if (Status st = substitute_inputs(s.protector_count, declared, ignored); !st.ok())
+      return Status::error("mission.protector_count: " + st.message());
+  }
+  declared[kProtectorsName] = "";
+  if (s.derived_inputs) {
+    for (const std::string& name : derived_input_names()) {
+      if (declared.contains(name))
+        return Status::error("input." + name + ": the name is a derived input (mission.derived_inputs)");
+    }
+  }
   for (const VehicleSpec& v : s.vehicles) {
     vips += v.role == "vip";
     photographers += v.role == "photographer";

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,18 @@ struct Scenario {
   std::vector<VehicleSpec> vehicles;  ///< in order of first appearance
   std::vector<std::pair<std::string, std::string>> inputs;  ///< input.NAME = spec, in file order
   algorithms::MissionOutcomeParams outcome;  ///< outcome.* (used when a vip and a photographer exist)
+  /// mission.protector_count: how many protectors (the first N in file order) a trial launches; may hold
+  /// ${input}; empty = all. ${protectors} in any value is the comma-separated ids of those launched.
+  std::string protector_count;
+  bool derived_inputs =
+      false;  ///< mission.derived_inputs: record the paper's derived inputs (derived_inputs.h)
+  std::vector<std::string> attribute_inputs;  ///< attribute.inputs: the columns attribution uses (empty: all)
+  std::optional<double> paper_failure_rate;   ///< paper.failure_rate: the paper's figure for this condition
+  std::string paper_reference;  ///< paper.reference: where in the paper, e.g. "Table I, tight-long"
 };
+
+/// The reserved substitution: ${protectors} is the comma-separated ids of a trial's launched protectors.
+inline constexpr const char* kProtectorsName = "protectors";
 
 /// Reads `path`, then applies `overrides` ("key=value", e.g. from --set; each one whole setting). Every bad
 /// line adds one message "FILE:LINE: key: reason" ("--set: key: reason" for an override) to `errors`; the

@@ -1,7 +1,9 @@
 #include "verify/sil/trial_setup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <sstream>
 
@@ -40,10 +42,15 @@ Status draw_trial_inputs(const Scenario& s, uint64_t seed, uint64_t trial, Trial
   out = TrialInputs{seed, trial, {}};
   CounterRng rng(seed);
   uint32_t index = 0;
+  std::map<std::string, std::string> drawn;  // for specs that use earlier inputs, e.g. uniform(5, ${d})
   for (const auto& [name, text] : s.inputs) {
-    auto spec = parse_input_spec(name, text);
-    if (!spec.ok()) return Status::error(spec.error());
+    std::string concrete;
+    if (Status st = substitute_inputs(text, drawn, concrete); !st.ok())
+      return Status::error("input." + name + ": " + st.message());
+    auto spec = parse_input_spec(name, concrete);
+    if (!spec.ok()) return Status::error(spec.error() + (concrete != text ? " (from \"" + text + "\")" : ""));
     out.values.emplace_back(name, draw_input(spec.value(), rng, trial, index++));
+    drawn[name] = out.values.back().second.text();
   }
   return Status();
 }
@@ -51,6 +58,10 @@ Status draw_trial_inputs(const Scenario& s, uint64_t seed, uint64_t trial, Trial
 Status scenario_input_specs(const Scenario& s, std::vector<InputSpec>& out) {
   std::vector<InputSpec> specs;
   for (const auto& [name, text] : s.inputs) {
+    if (text.find("${") != std::string::npos) {
+      return Status::error("input." + name + ": \"" + text +
+                           "\" depends on other inputs; a fitted proposal needs fixed distributions");
+    }
     auto spec = parse_input_spec(name, text);
     if (!spec.ok()) return Status::error(spec.error());
     specs.push_back(spec.value());
@@ -71,9 +82,38 @@ Status draw_weighted_inputs(const Scenario& s, uint64_t seed, uint64_t trial, co
   return Status();
 }
 
+Status launched_protectors(const Scenario& s, const TrialInputs& inputs, std::vector<std::string>& out) {
+  std::vector<std::string> all;
+  for (const VehicleSpec& v : s.vehicles) {
+    if (v.role == "protector") all.push_back(v.id);
+  }
+  if (s.protector_count.empty()) {
+    out = std::move(all);
+    return Status();
+  }
+  std::map<std::string, std::string> values;
+  for (const auto& [name, v] : inputs.values) values[name] = v.text();
+  std::string text;
+  if (Status st = substitute_inputs(s.protector_count, values, text); !st.ok())
+    return Status::error("mission.protector_count: " + st.message());
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < 0 || static_cast<size_t>(n) > all.size()) {
+    return Status::error("mission.protector_count: \"" + text + "\" is not a count in [0, " +
+                         std::to_string(all.size()) + "] (the protectors the scenario declares)");
+  }
+  all.resize(static_cast<size_t>(n));
+  out = std::move(all);
+  return Status();
+}
+
 Status resolve_vehicles(const Scenario& s, const TrialInputs& inputs, std::vector<ResolvedVehicle>& out) {
   std::map<std::string, std::string> values;
   for (const auto& [name, v] : inputs.values) values[name] = v.text();
+  std::vector<std::string> protectors;
+  if (Status st = launched_protectors(s, inputs, protectors); !st.ok()) return st;
+  std::string& list = values[kProtectorsName];
+  for (const std::string& id : protectors) list += (list.empty() ? "" : ",") + id;
   std::vector<ResolvedVehicle> resolved;
   for (const VehicleSpec& v : s.vehicles) {
     ResolvedVehicle r{v.id, v.role, {}};
@@ -115,6 +155,10 @@ Status resolve_vehicles(const Scenario& s, const TrialInputs& inputs, std::vecto
     resolved[i].settings["sim.start"] =
         format_point(origin[0] + nums[1] * std::cos(a), origin[1] + nums[1] * std::sin(a));
   }
+  // Protectors beyond mission.protector_count are not launched (after start_polar: others may refer to them).
+  std::erase_if(resolved, [&](const ResolvedVehicle& r) {
+    return r.role == "protector" && std::find(protectors.begin(), protectors.end(), r.id) == protectors.end();
+  });
   for (const ResolvedVehicle& r : resolved) {
     daemon::Config check;
     for (const auto& [key, value] : r.settings) {

@@ -27,7 +27,8 @@ struct ResolvedVehicle {
 };
 
 /// Draws every input of `s` for (seed, trial) from the counter-based RNG: the same pair always gives the
-/// same values, whatever the job count or order. Fails naming a bad input spec.
+/// same values, whatever the job count or order. A spec may use inputs declared before it (uniform(5, ${d})):
+/// they are substituted with this trial's values first. Fails naming a bad input spec.
 [[nodiscard]] Status draw_trial_inputs(const Scenario& s, uint64_t seed, uint64_t trial, TrialInputs& out);
 
 /// The parsed spec of every input of `s`, in scenario order. Fails naming a bad input spec.
@@ -38,8 +39,14 @@ struct ResolvedVehicle {
 [[nodiscard]] Status draw_weighted_inputs(const Scenario& s, uint64_t seed, uint64_t trial,
                                           const Proposal& proposal, TrialInputs& out, double& weight);
 
-/// Substitutes the inputs, resolves start_polar ("REF,BEARING_DEG,DIST_M" from REF's sim.start; bearing CCW
-/// from east), and checks every resulting daemon key. The sim seed of each vehicle is derived from the trial.
+/// The protectors a trial launches: the first mission.protector_count protectors in file order (all when it
+/// is unset). Fails naming mission.protector_count when its value is not a count of declared protectors.
+[[nodiscard]] Status launched_protectors(const Scenario& s, const TrialInputs& inputs,
+                                         std::vector<std::string>& out);
+
+/// Substitutes the inputs (and ${protectors}), resolves start_polar ("REF,BEARING_DEG,DIST_M" from REF's
+/// sim.start; bearing CCW from east), and checks every resulting daemon key; drops the protectors not
+/// launched. The sim seed of each vehicle is derived from the trial.
 [[nodiscard]] Status resolve_vehicles(const Scenario& s, const TrialInputs& inputs,
                                       std::vector<ResolvedVehicle>& out);
 
