@@ -73,6 +73,10 @@ void MissionOutcomeAccumulator::record_collisions(double t_s, const std::vector<
       if (colliding && !colliding_[pair]) {
         ++outcome_.collision_count;
         take_earliest(outcome_.first_collision_s, t_s);
+        const std::pair<std::size_t, std::size_t> ij(i, j);
+        if (std::find(outcome_.collided_pairs.begin(), outcome_.collided_pairs.end(), ij) ==
+            outcome_.collided_pairs.end())
+          outcome_.collided_pairs.push_back(ij);
         if (params_.collisions_fail) {
           take_earliest(outcome_.first_failure_s, t_s);
           outcome_.failed = true;

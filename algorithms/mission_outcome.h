@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "algorithms/geometry_result.h"
@@ -56,7 +57,10 @@ struct MissionOutcome {
   double longest_exposure_s = 0.0;                 ///< longest continuous exposed run
   std::size_t exposure_failures = 0;               ///< exposure runs that reached exposure_s
   std::size_t collision_count = 0;                 ///< pairs that came within collision distance (per entry)
-  double min_separation_m = 0.0;                   ///< closest approach of any two vehicles (+inf if < 2)
+  /// Each pair that collided at least once, as indices in add_tick()'s vehicle order (photographer, VIP,
+  /// protectors, others), in order of first contact.
+  std::vector<std::pair<std::size_t, std::size_t>> collided_pairs;
+  double min_separation_m = 0.0;  ///< closest approach of any two vehicles (+inf if < 2)
   /// Largest line-of-sight clearance over in-range ticks (line_of_sight_clearance_m(): > 0 means exposed
   /// with that margin); -infinity if never in range, +infinity if in range with no protectors.
   double max_los_clearance_m = 0.0;

@@ -142,6 +142,9 @@ TEST(MissionOutcome, UnscoredCollisionsAreCountedButDoNotFail) {
   EXPECT_DOUBLE_EQ(*out.first_collision_s, 2.0);
   EXPECT_EQ(out.collision_count, 2u);
   EXPECT_DOUBLE_EQ(out.min_separation_m, 0.5);
+  // One pair touched twice: the VIP (index 1) and the protector (index 2).
+  ASSERT_EQ(out.collided_pairs.size(), 1u);
+  EXPECT_EQ(out.collided_pairs[0], std::make_pair(std::size_t{1}, std::size_t{2}));
 }
 
 // Tests that another (non-formation) vehicle can collide, but does not block the line of sight.

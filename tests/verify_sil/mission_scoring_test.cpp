@@ -29,6 +29,26 @@ TEST(MissionScoring, ScoresTrueTracks) {
   EXPECT_NEAR(outcome->covered_fraction, 0.5, 0.03);
 }
 
+// Tests that the pairs that touched are named by id: a protector that passes through the VIP.
+TEST(MissionScoring, NamesThePairsThatCollided) {
+  std::map<std::string, std::string> roles = {
+      {"v", "vip"}, {"cam", "photographer"}, {"g1", "protector"}, {"g2", "protector"}};
+  std::map<std::string, std::vector<TruthSample>> truth;
+  for (int i = 0; i <= 50; ++i) {
+    const double t = i * 0.2;
+    truth["cam"].push_back({t, 20, 0, 0});
+    truth["v"].push_back({t, 0, 0, 0});
+    truth["g1"].push_back({t, -5 + t, 0.2, 0});  // crosses the VIP at t = 5
+    truth["g2"].push_back({t, 10, 5, 0});
+  }
+  algorithms::MissionOutcomeParams params;
+  params.collision_distance_m = 0.5;
+  auto outcome = score_mission(roles, truth, params, 10.0);
+  ASSERT_TRUE(outcome.has_value());
+  EXPECT_EQ(collided_pair_names(roles, *outcome), "v+g1");
+  EXPECT_EQ(scoring_order(roles), (std::vector<std::string>{"cam", "v", "g1", "g2"}));
+}
+
 // Tests that missions without a vip and a photographer are not scored.
 TEST(MissionScoring, NeedsVipAndPhotographer) {
   std::map<std::string, std::vector<TruthSample>> truth = {{"a", {{0, 0, 0, 0}, {1, 1, 0, 0}}}};

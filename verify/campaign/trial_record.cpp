@@ -26,12 +26,13 @@ const std::vector<std::string> kTrailing = {"outcome",
                                             "min_separation_m",
                                             "longest_exposure_s",
                                             "collisions",
+                                            "collision_pairs",
                                             "weight",
                                             "digest",
                                             "wall_s",
                                             "error"};
 // Columns that files written by older versions lack (read with their defaults; such files are not resumed).
-const std::vector<std::string> kOptional = {"longest_exposure_s", "weight", "digest"};
+const std::vector<std::string> kOptional = {"longest_exposure_s", "collision_pairs", "weight", "digest"};
 
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
@@ -126,7 +127,8 @@ std::string format_trial_row(const TrialRecord& r) {
   o += (r.first_failure_s ? num(*r.first_failure_s) : "") + ",";
   o += num(r.exposed_s) + "," + num(r.covered_fraction) + "," + num(r.max_los_clearance_m) + "," +
        num(r.min_separation_m) + "," + num(r.longest_exposure_s) + "," + std::to_string(r.collisions) + "," +
-       weight_text(r.weight) + "," + clean(r.digest) + "," + num(r.wall_s) + "," + clean(r.error);
+       clean(r.collision_pairs) + "," + weight_text(r.weight) + "," + clean(r.digest) + "," + num(r.wall_s) +
+       "," + clean(r.error);
   return o;
 }
 
@@ -215,6 +217,7 @@ Status read_trials_csv(const std::string& path, TrialTable& out) {
       if (!(r.weight > 0) || !std::isfinite(r.weight)) return bad("weight", *cell("weight"));
       if (!parse_u64(*cell("collisions"), r.collisions)) return bad("collisions", *cell("collisions"));
       if (const std::string* d = cell("digest")) r.digest = *d;
+      if (const std::string* c = cell("collision_pairs")) r.collision_pairs = *c;
       r.error = *cell("error");
       out.rows.push_back(std::move(r));
     }

@@ -25,7 +25,7 @@ const char* to_string(TrialOutcome outcome);
 
 /// One trial. Columns of trials.csv: trial, seed, every input by name, outcome, first_failure_s (empty when
 /// none), exposed_s, covered_fraction, max_los_clearance_m, min_separation_m, longest_exposure_s, collisions,
-/// weight, digest, wall_s, error.
+/// collision_pairs, weight, digest, wall_s, error.
 struct TrialRecord {
   uint64_t trial = 0;                                       ///< trial index
   uint64_t seed = 0;                                        ///< campaign seed
@@ -38,6 +38,7 @@ struct TrialRecord {
   double min_separation_m = 0;            ///< closest approach of two vehicles
   double longest_exposure_s = 0;          ///< longest continuous exposure (a picture needs exposure_s)
   uint64_t collisions = 0;                ///< vehicle pairs that came within the collision distance
+  std::string collision_pairs;            ///< which pairs: "a+b c+d" (collided_pair_names())
   double weight = 1;                      ///< likelihood ratio f/g of the inputs (1: drawn from the scenario)
   std::string digest;                     ///< truth_digest() of the mission (empty: none, or an old file)
   double wall_s = 0;                      ///< wall time of the trial (not part of the result)

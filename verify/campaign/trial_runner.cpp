@@ -1,9 +1,11 @@
 #include "verify/campaign/trial_runner.h"
 
 #include <filesystem>
+#include <map>
 
 #include "verify/sil/derived_inputs.h"
 #include "verify/sil/fleet_launcher.h"
+#include "verify/sil/mission_scoring.h"
 #include "verify/sil/trial_setup.h"
 
 namespace flotilla::verify {
@@ -32,6 +34,9 @@ void fill_trial_outcome(const MissionResult& result, TrialRecord& r) {
   r.min_separation_m = m.min_separation_m;
   r.longest_exposure_s = m.longest_exposure_s;
   r.collisions = m.collision_count;
+  std::map<std::string, std::string> roles;
+  for (const VehicleResult& v : result.vehicles) roles[v.id] = v.role;
+  r.collision_pairs = collided_pair_names(roles, m);
   r.digest = result.digest;
 }
 

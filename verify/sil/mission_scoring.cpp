@@ -30,6 +30,33 @@ std::vector<TruthSample> time_ordered(std::vector<TruthSample> track) {
   return track;
 }
 
+std::vector<std::string> scoring_order(const std::map<std::string, std::string>& roles) {
+  std::string vip, photographer;
+  std::vector<std::string> protectors, others;
+  for (const auto& [id, role] : roles) {
+    if (role == "vip") vip = id;
+    if (role == "photographer") photographer = id;
+    if (role == "protector") protectors.push_back(id);
+    if (role == "other") others.push_back(id);
+  }
+  if (vip.empty() || photographer.empty()) return {};
+  std::vector<std::string> order = {photographer, vip};
+  order.insert(order.end(), protectors.begin(), protectors.end());
+  order.insert(order.end(), others.begin(), others.end());
+  return order;
+}
+
+std::string collided_pair_names(const std::map<std::string, std::string>& roles,
+                                const algorithms::MissionOutcome& outcome) {
+  const std::vector<std::string> order = scoring_order(roles);
+  std::string names;
+  for (const auto& [i, j] : outcome.collided_pairs) {
+    if (i >= order.size() || j >= order.size()) continue;
+    names += (names.empty() ? "" : " ") + order[i] + "+" + order[j];
+  }
+  return names;
+}
+
 std::optional<algorithms::MissionOutcome> score_mission(
     const std::map<std::string, std::string>& roles,
     const std::map<std::string, std::vector<TruthSample>>& truth,
