@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -204,6 +205,33 @@ TEST(Scenario, DerivedInputsFromStartPositions) {
   const Status st = check_scenario(s);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("derived"), std::string::npos) << st.message();
+}
+
+// Tests that every shipped scenario loads, and that trial 0 of each draws, resolves and (where asked) derives
+// its inputs: a scenario that only fails when a campaign starts is a broken file.
+TEST(Scenario, EveryShippedScenarioResolves) {
+  size_t checked = 0;
+  for (const auto& e :
+       std::filesystem::recursive_directory_iterator(std::string(FLOTILLA_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".conf") continue;
+    SCOPED_TRACE(e.path().string());
+    Scenario s;
+    std::vector<std::string> errors;
+    load_scenario(e.path().string(), {}, s, errors);
+    ASSERT_TRUE(errors.empty()) << errors.front();
+    TrialInputs in;
+    ASSERT_TRUE(draw_trial_inputs(s, 1, 0, in).ok());
+    std::vector<ResolvedVehicle> v;
+    const Status resolved = resolve_vehicles(s, in, v);
+    ASSERT_TRUE(resolved.ok()) << resolved.message();
+    if (s.derived_inputs) {
+      std::vector<std::pair<std::string, std::string>> d;
+      const Status derived = compute_derived_inputs(v, d);
+      EXPECT_TRUE(derived.ok()) << derived.message();
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 15u);
 }
 
 }  // namespace
