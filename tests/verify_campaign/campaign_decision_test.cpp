@@ -9,6 +9,7 @@
 #include "verify/campaign/attribution.h"
 #include "verify/campaign/campaign_params.h"
 #include "verify/campaign/campaign_tracker.h"
+#include "verify/campaign/progress_line.h"
 #include "verify/campaign/shard_merge.h"
 #include "verify/stats/counter_rng.h"
 
@@ -281,6 +282,16 @@ TEST(Attribution, SaysWhenAFitIsNotToBeTrusted) {
   AttributionResult sound;
   ASSERT_TRUE(attribute_failures(effect_of_x(1000, 0), x_only, sound).ok());
   EXPECT_TRUE(sound.distrust.empty()) << sound.distrust.front();
+}
+
+// Tests the progress line's durations: rounded once, so 119.6 s is 2m00s (it printed 1m60s).
+TEST(ProgressLine, DurationsRoundBeforeSplitting) {
+  EXPECT_EQ(format_duration(0.4), "0s");
+  EXPECT_EQ(format_duration(59.6), "1m00s");
+  EXPECT_EQ(format_duration(119.6), "2m00s");
+  EXPECT_EQ(format_duration(3599.7), "1h00m");
+  EXPECT_EQ(format_duration(3600 + 59 * 60 + 50), "2h00m");
+  EXPECT_EQ(format_duration(-3), "0s");
 }
 
 // Tests that attribution refuses a campaign with a single outcome class.

@@ -7,22 +7,21 @@
 #include "verify/stats/special_functions.h"
 
 namespace flotilla::verify {
-namespace {
-
-std::string duration_text(double s) {
-  char buf[32];
-  if (s < 60) {
-    std::snprintf(buf, sizeof(buf), "%.0fs", s);
-  } else if (s < 3600) {
-    std::snprintf(buf, sizeof(buf), "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
+std::string format_duration(double seconds) {
+  char buf[48];
+  // Round once, to whole seconds (minutes above an hour), then split: rounding each part apart gave "1m60s".
+  const double s = std::isfinite(seconds) ? std::clamp(seconds, 0.0, 1e9) : 0.0;
+  const auto total_s = static_cast<long long>(std::llround(s));
+  if (total_s < 60) {
+    std::snprintf(buf, sizeof(buf), "%llds", total_s);
+  } else if (total_s < 3600) {
+    std::snprintf(buf, sizeof(buf), "%lldm%02llds", total_s / 60, total_s % 60);
   } else {
-    std::snprintf(buf, sizeof(buf), "%.0fh%02.0fm", std::floor(s / 3600),
-                  std::floor(std::fmod(s, 3600) / 60));
+    const long long total_m = std::llround(s / 60);
+    std::snprintf(buf, sizeof(buf), "%lldh%02lldm", total_m / 60, total_m % 60);
   }
   return buf;
 }
-
-}  // namespace
 
 std::optional<double> campaign_eta_s(const CampaignProgress& p, const CampaignRule& rule) {
   if (p.trials_run == 0 || p.elapsed_s <= 0) return std::nullopt;
@@ -68,7 +67,7 @@ std::string format_progress(const CampaignProgress& p, const CampaignRule& rule)
       p.running, static_cast<unsigned long long>(p.state.errors), rate, p.state.estimate(),
       p.state.importance ? "IS" : "CP", ci.lower, ci.upper,
       p.state.done() ? p.state.decision().c_str()
-                     : ("ETA " + (eta ? duration_text(*eta) : std::string("?"))).c_str());
+                     : ("ETA " + (eta ? format_duration(*eta) : std::string("?"))).c_str());
   return buf;
 }
 

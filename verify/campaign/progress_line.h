@@ -15,6 +15,9 @@ namespace flotilla::verify {
 /// min_failures; SPRT: Wald's expected sample size at the current estimate. Capped by max_trials.
 std::optional<double> campaign_eta_s(const CampaignProgress& p, const CampaignRule& rule);
 
+/// A duration as "45s", "2m00s" or "1h05m", rounded to the unit shown (119.6 s is "2m00s", never "1m60s").
+std::string format_duration(double seconds);
+
 /// "trials 120 (prefix 118, 2 running) 4.1/s p=0.0500 CP[0.0310,0.0720] ETA 2m10s".
 std::string format_progress(const CampaignProgress& p, const CampaignRule& rule);
 
