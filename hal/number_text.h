@@ -9,7 +9,8 @@
 
 namespace flotilla::hal {
 
-/// Parses a finite decimal number, allowing surrounding spaces and a leading '+'; nullopt otherwise.
+/// Parses a finite decimal number, allowing surrounding spaces and a leading '+' directly before a digit or
+/// '.'; nullopt otherwise (also for "+ 6" and "+-5").
 std::optional<double> parse_finite_double(std::string_view text);
 
 /// Parses a whole number in the grammar of parse_finite_double() ("42", "-7", "1e3", "4.2e4"). Plain digits

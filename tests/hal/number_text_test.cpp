@@ -18,6 +18,18 @@ TEST(NumberText, RefusesJunkAndNonFinite) {
   }
 }
 
+// Tests that a '+' must directly precede the number, for doubles and whole numbers alike (fuzz_config_value
+// found "+    6" accepted as the integer 6 while every real key refused it).
+TEST(NumberText, PlusMustPrecedeTheNumber) {
+  for (const char* s : {"+    6", "+\t6", "+-5", "+", " + 1", "++1"}) {
+    EXPECT_FALSE(parse_finite_double(s).has_value()) << s;
+    EXPECT_FALSE(parse_whole_number(s).has_value()) << s;
+  }
+  EXPECT_EQ(parse_whole_number(" +6 "), 6);
+  EXPECT_EQ(parse_finite_double("+.5"), 0.5);
+  EXPECT_EQ(parse_whole_number("+1e3"), 1000);
+}
+
 // Tests that formatting is shortest and round-trips.
 TEST(NumberText, FormatsShortestRoundTrip) {
   EXPECT_EQ(format_double(0.1), "0.1");
