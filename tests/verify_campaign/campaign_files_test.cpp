@@ -97,6 +97,43 @@ TEST(TrialRecord, MalformedLineNamesFileLineAndColumn) {
   EXPECT_NE(s.message().find("trials.csv:2: outcome: \"maybe\""), std::string::npos) << s.message();
 }
 
+// Tests that the trial and seed cells must be plain decimal digits within uint64 and that number cells are
+// read whole: fuzz_trials_csv found the seed "7\0\0\0\x06" read as 7 (strtoull stopped at the NUL), and
+// strtoull also took " -1" as 2^64-1, "+1" as 1 and an overflow as 2^64-1.
+TEST(TrialRecord, IndexAndNumberCellsAreReadWhole) {
+  const std::string dir = temp_dir("cells"), path = dir + "/trials.csv";
+  ASSERT_TRUE(write_trials_csv(path, {"x", "mode"}, {row(0, TrialOutcome::kSuccess)}).ok());
+  const std::string good = slurp(path);
+  const size_t row_at = good.find('\n') + 1;
+  const std::string rest = good.substr(good.find(",1.5", row_at));  // from the first input on
+  const std::pair<std::string, std::string> bad_rows[] = {
+      {std::string("0,7\0\0\0\x06", 8), "seed"},
+      {" -1,7", "trial"},
+      {"+1,7", "trial"},
+      {"18446744073709551616,7", "trial"},
+      {std::string("1\0x,7", 5), "trial"},
+      {"0, 7", "seed"},
+  };
+  for (const auto& [lead, column] : bad_rows) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << good.substr(0, row_at) + lead + rest;
+    TrialTable t;
+    const Status s = read_trials_csv(path, t);
+    ASSERT_FALSE(s.ok()) << column;
+    EXPECT_NE(s.message().find("trials.csv:2: " + column + ":"), std::string::npos) << s.message();
+  }
+  std::string spaced = good;
+  spaced.replace(spaced.find(",3,", row_at), 3, ", 3,");  // exposed_s
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << spaced;
+  TrialTable t;
+  const Status s = read_trials_csv(path, t);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("exposed_s"), std::string::npos) << s.message();
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      << good.substr(0, row_at) + "18446744073709551615,7" + rest;
+  ASSERT_TRUE(read_trials_csv(path, t).ok());
+  EXPECT_EQ(t.rows[0].trial, 18446744073709551615ull);
+}
+
 // Tests that the appender refuses a file whose header lists other inputs.
 TEST(TrialRecord, AppenderRefusesOtherInputs) {
   const std::string dir = temp_dir("inputs"), path = dir + "/trials.csv";

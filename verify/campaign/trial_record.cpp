@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,16 +61,19 @@ std::vector<std::string> split_csv(const std::string& line) {
   return f;
 }
 
+// The whole cell as a number in the writer's forms (%g text, "inf", "-inf", "nan"). from_chars, not strtod:
+// strtod stopped at an embedded NUL ("7\0junk" read as 7) and skipped leading spaces.
 bool parse_double(const std::string& t, double& v) {
-  char* end = nullptr;
-  v = std::strtod(t.c_str(), &end);
-  return !t.empty() && *end == '\0';
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  return !t.empty() && ec == std::errc() && end == t.data() + t.size();
 }
 
+// The whole cell as plain decimal digits within uint64 (strtoull took " -1" as 2^64-1, "+5" as 5 and clamped
+// an overflow to 2^64-1: resume would trust such an index).
 bool parse_u64(const std::string& t, uint64_t& v) {
-  char* end = nullptr;
-  v = std::strtoull(t.c_str(), &end, 10);
-  return !t.empty() && *end == '\0' && t[0] != '-';
+  if (t.empty() || t[0] < '0' || t[0] > '9') return false;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  return ec == std::errc() && end == t.data() + t.size();
 }
 
 std::string clean(const std::string& t) {
