@@ -1,6 +1,7 @@
 #include "hal/navio2/ubx.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -132,6 +133,12 @@ Result<NavPvt> decode_nav_pvt(const UbxFrame& frame) {
   n.satellites = p[23];
   n.longitude_deg = i32(p + 24) * 1e-7;
   n.latitude_deg = i32(p + 28) * 1e-7;
+  // The fields are int32 (up to +-214.7 degrees); a receiver never sends a position off the globe, so such a
+  // frame is corrupt even if its checksum (16 bits) passed.
+  if (std::fabs(n.latitude_deg) > 90.0 || std::fabs(n.longitude_deg) > 180.0) {
+    return R::failure("NAV-PVT position lat " + std::to_string(n.latitude_deg) + " lon " +
+                      std::to_string(n.longitude_deg) + " outside [-90, 90] x [-180, 180]");
+  }
   n.height_ellipsoid_m = i32(p + 32) * 1e-3;
   n.height_msl_m = i32(p + 36) * 1e-3;
   n.horizontal_accuracy_m = u32(p + 40) * 1e-3;

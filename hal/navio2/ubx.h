@@ -112,7 +112,8 @@ struct NavPvt {
   }
 };
 
-/// Decodes a NAV-PVT frame. Fails if the class/id differ or the payload is not 92 bytes.
+/// Decodes a NAV-PVT frame. Fails if the class/id differ, the payload is not 92 bytes, or the position is off
+/// the globe (|lat| > 90 or |lon| > 180 degrees: a corrupt frame whose checksum happened to pass).
 Result<NavPvt> decode_nav_pvt(const UbxFrame& frame);
 
 }  // namespace flotilla::hal::navio2

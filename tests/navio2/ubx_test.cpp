@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <utility>
+
 #include "tests/navio2/nav_pvt_sample.h"
 
 namespace flotilla::hal::navio2 {
@@ -102,6 +106,26 @@ TEST(NavPvt, RejectsWrongLength) {
   auto pvt = decode_nav_pvt(UbxFrame{kUbxClassNav, kUbxIdNavPvt, std::vector<uint8_t>(84, 0)});
   ASSERT_FALSE(pvt.ok());
   EXPECT_EQ(pvt.error(), "NAV-PVT length 84 is not 92");
+}
+
+// Tests that a checksummed NAV-PVT whose int32 position fields lie off the globe is refused, not reported as
+// a usable 3D fix (fuzz_ubx found latitude 214.7 degrees accepted; the edges +-90 / +-180 stay valid).
+TEST(NavPvt, RejectsPositionOffTheGlobe) {
+  for (const auto& [lat, lon] : {std::pair{90.0000001, 0.0}, std::pair{-214.7, 10.0}, std::pair{0.0, 180.5},
+                                 std::pair{0.0, -214.7483648}}) {
+    auto payload = testing::nav_pvt_payload();
+    testing::put32(payload, 24, static_cast<int64_t>(std::llround(lon * 1e7)));
+    testing::put32(payload, 28, static_cast<int64_t>(std::llround(lat * 1e7)));
+    auto pvt = decode_nav_pvt(UbxFrame{kUbxClassNav, kUbxIdNavPvt, payload});
+    ASSERT_FALSE(pvt.ok()) << lat << "," << lon;
+    EXPECT_NE(pvt.error().find("outside [-90, 90] x [-180, 180]"), std::string::npos) << pvt.error();
+  }
+  auto edge = testing::nav_pvt_payload();
+  testing::put32(edge, 24, -1800000000);
+  testing::put32(edge, 28, 900000000);
+  auto pvt = decode_nav_pvt(UbxFrame{kUbxClassNav, kUbxIdNavPvt, edge});
+  ASSERT_TRUE(pvt.ok());
+  EXPECT_TRUE(pvt.value().usable());
 }
 
 }  // namespace
