@@ -1,6 +1,7 @@
 #include "hal/platypus/nmea.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -37,10 +38,12 @@ std::vector<std::string_view> split_fields(std::string_view sentence) {
   return fields;
 }
 
+// A finite decimal number: from_chars also reads "nan" and "inf", which no NMEA field holds (a NaN speed
+// passed the "< 0" check and reached the fix).
 bool to_double(std::string_view s, double& out) {
   if (s.empty()) return false;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(out);
 }
 
 bool to_int(std::string_view s, int& out) {
@@ -159,8 +162,10 @@ Result<GgaSentence> parse_gga(std::string_view sentence) {
   if (!lon.ok()) return R::failure("GGA longitude: " + lon.error());
   gga.latitude_deg = lat.value();
   gga.longitude_deg = lon.value();
-  if (!f[7].empty() && !to_int(f[7], gga.satellites)) return R::failure(bad_field("GGA", "satellites", f[7]));
-  if (!f[8].empty() && !to_double(f[8], gga.hdop)) return R::failure(bad_field("GGA", "hdop", f[8]));
+  if (!f[7].empty() && (!to_int(f[7], gga.satellites) || gga.satellites < 0))
+    return R::failure(bad_field("GGA", "satellites", f[7]));
+  if (!f[8].empty() && (!to_double(f[8], gga.hdop) || gga.hdop < 0.0))
+    return R::failure(bad_field("GGA", "hdop", f[8]));
   if (!f[9].empty() && !to_double(f[9], gga.altitude_msl_m))
     return R::failure(bad_field("GGA", "altitude", f[9]));
   return R(std::move(gga));

@@ -45,10 +45,12 @@ Status verify_nmea_checksum(std::string_view sentence);
 /// 90/180.
 Result<double> parse_nmea_coordinate(std::string_view value, std::string_view hemisphere);
 
-/// Parses a $--RMC sentence (checksum verified). Fails naming the field that is malformed.
+/// Parses a $--RMC sentence (checksum verified). Fails naming the field that is malformed (numbers must be
+/// finite; speed >= 0; course 0..360).
 Result<RmcSentence> parse_rmc(std::string_view sentence);
 
-/// Parses a $--GGA sentence (checksum verified). Fails naming the field that is malformed.
+/// Parses a $--GGA sentence (checksum verified). Fails naming the field that is malformed (numbers must be
+/// finite; satellites and hdop >= 0).
 Result<GgaSentence> parse_gga(std::string_view sentence);
 
 /// The three-letter sentence type ("RMC", "GGA", ...) of "$ttXXX,...", or empty if it is not a sentence.

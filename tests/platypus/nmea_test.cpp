@@ -2,11 +2,24 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+#include <utility>
+
 namespace flotilla::hal::platypus {
 namespace {
 
 constexpr const char* kRmc = "$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*6A";
 constexpr const char* kGga = "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47";
+
+// `body` ("$...", no '*') with its correct checksum appended.
+std::string with_checksum(const std::string& body) {
+  unsigned x = 0;
+  for (size_t i = 1; i < body.size(); ++i) x ^= static_cast<unsigned char>(body[i]);
+  char tail[4];
+  std::snprintf(tail, sizeof tail, "*%02X", x);
+  return body + tail;
+}
 
 // Tests that the textbook RMC and GGA sentences pass the checksum, with or without CR/LF.
 TEST(Nmea, AcceptsValidChecksums) {
@@ -89,6 +102,30 @@ TEST(Nmea, ParsesNoFixGga) {
 // Tests that parse_rmc refuses a GGA sentence.
 TEST(Nmea, RmcRejectsOtherTypes) {
   EXPECT_EQ(parse_rmc(kGga).error(), "not an RMC sentence");
+}
+
+// Tests that checksummed sentences with non-finite or negative numbers are refused, naming the field
+// (fuzz_nmea's invariants: from_chars reads "nan" and "inf", and a NaN speed passed the "< 0" check).
+TEST(Nmea, RejectsNonFiniteAndNegativeFields) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"$GPRMC,123519,A,4807.038,N,01131.000,E,nan,084.4,230394,003.1,W", "RMC speed 'nan'"},
+      {"$GPRMC,123519,A,4807.038,N,01131.000,E,inf,084.4,230394,003.1,W", "RMC speed 'inf'"},
+      {"$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,nan,230394,003.1,W", "RMC course 'nan'"},
+      {"$GPGGA,123519,4807.038,N,01131.000,E,1,-8,0.9,545.4,M,46.9,M,,", "GGA satellites '-8'"},
+      {"$GPGGA,123519,4807.038,N,01131.000,E,1,08,nan,545.4,M,46.9,M,,", "GGA hdop 'nan'"},
+      {"$GPGGA,123519,4807.038,N,01131.000,E,1,08,-0.9,545.4,M,46.9,M,,", "GGA hdop '-0.9'"},
+      {"$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,inf,M,46.9,M,,", "GGA altitude 'inf'"},
+  };
+  for (const auto& [body, field] : cases) {
+    const std::string sentence = with_checksum(body);
+    std::string error = "accepted";
+    if (body[3] == 'R') {
+      if (auto r = parse_rmc(sentence); !r.ok()) error = r.error();
+    } else if (auto g = parse_gga(sentence); !g.ok()) {
+      error = g.error();
+    }
+    EXPECT_EQ(error, field + " malformed") << sentence;
+  }
 }
 
 }  // namespace
