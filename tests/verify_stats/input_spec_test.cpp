@@ -1,6 +1,8 @@
 #include "verify/stats/input_spec.h"
 
+#include <cmath>
 #include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -37,6 +39,26 @@ TEST(InputSpec, RejectsReversedUniform) {
 TEST(InputSpec, RejectsNonPositiveSigma) {
   EXPECT_EQ(parse_input_spec("wind", "normal(0,0)").error(),
             "input.wind: normal(mu,sigma) needs sigma > 0, got mu=0 sigma=0");
+}
+
+// Tests that a spec whose draws could overflow to infinity is refused (fuzz_scenario's draw invariant:
+// uniform(-1e308,1e308) drew inf, as b - a overflows), while wide but finite ones still draw finite values.
+TEST(InputSpec, RejectsSpecsWhoseDrawsOverflow) {
+  const auto wide = parse_input_spec("x", "uniform(-1e308,1e308)");
+  ASSERT_FALSE(wide.ok());
+  EXPECT_NE(wide.error().find("uniform(a,b) needs a finite b - a"), std::string::npos) << wide.error();
+  const auto spread = parse_input_spec("y", "normal(1e308,1e307)");
+  ASSERT_FALSE(spread.ok());
+  EXPECT_NE(spread.error().find("normal(mu,sigma) needs |mu| + 10 sigma"), std::string::npos)
+      << spread.error();
+  const CounterRng rng(1);
+  for (const char* text : {"uniform(-8e307,8e307)", "normal(0,1e306)"}) {
+    const auto ok = parse_input_spec("z", text);
+    ASSERT_TRUE(ok.ok()) << text << ": " << ok.error();
+    for (uint64_t trial = 0; trial < 64; ++trial) {
+      EXPECT_TRUE(std::isfinite(draw_input(ok.value(), rng, trial, 0).number)) << text;
+    }
+  }
 }
 
 // Tests that int bounds must be integers in order.

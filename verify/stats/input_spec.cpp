@@ -109,9 +109,14 @@ Outcome<InputSpec> parse_input_spec(std::string_view name, std::string_view text
   if (family == "uniform") {
     spec.kind = InputKind::kUniform;
     if (!(spec.a < spec.b)) return fail("uniform(a,b) needs a < b" + got);
+    // a + (b - a) * u: with b - a beyond the largest double every draw would be infinite.
+    if (!std::isfinite(spec.b - spec.a)) return fail("uniform(a,b) needs a finite b - a" + got);
   } else if (family == "normal") {
     spec.kind = InputKind::kNormal;
     if (!(spec.b > 0.0)) return fail("normal(mu,sigma) needs sigma > 0" + got);
+    // A draw is mu + sigma * z with |z| < 10 (Box-Muller from 64-bit uniforms): keep every draw finite.
+    if (!std::isfinite(std::fabs(spec.a) + 10.0 * spec.b))
+      return fail("normal(mu,sigma) needs |mu| + 10 sigma to be a finite number" + got);
   } else {
     spec.kind = InputKind::kInt;
     constexpr double kLimit = 9.0e15;  // integers stay exact in a double below 2^53

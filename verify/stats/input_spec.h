@@ -43,7 +43,8 @@ struct InputValue {
 };
 
 /// Parses `text` (whitespace anywhere between tokens is ignored) for the input called `name`.
-/// Rules: uniform(a,b) needs finite a < b; normal(mu,sigma) needs finite mu and sigma > 0; int(a,b) needs
+/// Rules: uniform(a,b) needs finite a < b with a finite b - a; normal(mu,sigma) needs finite mu and sigma > 0
+/// with |mu| + 10 sigma finite (so every draw is finite); int(a,b) needs
 /// integer a <= b; choice(...) needs at least one non-empty, distinct label (labels may not contain ',' or
 /// ')'). Fails with a message like "input.speed: uniform(a,b) needs a < b, got a=3 b=1".
 Outcome<InputSpec> parse_input_spec(std::string_view name, std::string_view text);
