@@ -32,6 +32,10 @@ std::optional<Transfer> Reassembler::push(const CanFrame& frame, uint64_t now_us
     ++stats_.malformed;  // anonymous transfers are single-frame by definition
     return std::nullopt;
   }
+  if (id.source_node == 0 && id.kind != TransferKind::kMessage) {
+    ++stats_.malformed;  // an anonymous node cannot use services: there is no node to answer
+    return std::nullopt;
+  }
   Session& session = sessions_[SessionKey{static_cast<uint8_t>(id.kind), id.data_type_id, id.source_node,
                                           id.destination_node}];
   if (tail.start_of_transfer) {

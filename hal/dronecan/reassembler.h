@@ -2,8 +2,9 @@
 //
 // Malformed sequences are dropped and counted, never fatal: a continuation frame with no transfer in
 // progress, the wrong toggle, the wrong transfer id, a gap longer than the timeout, a non-final frame shorter
-// than 8 bytes, a bad CRC, or a payload above kMaxTransferPayloadBytes. A repeated start frame with the
-// transfer id just completed (within the timeout) is a duplicate and is dropped.
+// than 8 bytes, a bad CRC, a payload above kMaxTransferPayloadBytes, or a service transfer from node 0. A
+// repeated start frame with the transfer id just completed (within the timeout) is a duplicate and is
+// dropped.
 #pragma once
 
 #include <cstdint>
@@ -22,10 +23,11 @@ inline constexpr uint64_t kDefaultTransferTimeoutUs = 2'000'000;
 
 /// Counters of what the reassembler saw; every rejected frame increments exactly one error counter.
 struct ReassemblerStats {
-  uint64_t frames = 0;              ///< frames offered
-  uint64_t transfers = 0;           ///< transfers completed and delivered
-  uint64_t ignored = 0;             ///< frames of types not accepted or services for another node
-  uint64_t malformed = 0;           ///< empty frames, short non-final frames, multi-frame anonymous transfers
+  uint64_t frames = 0;     ///< frames offered
+  uint64_t transfers = 0;  ///< transfers completed and delivered
+  uint64_t ignored = 0;    ///< frames of types not accepted or services for another node
+  uint64_t malformed =
+      0;  ///< empty or short non-final frames, multi-frame anonymous transfers, services from node 0
   uint64_t unexpected_frames = 0;   ///< continuation frames with no transfer in progress
   uint64_t toggle_errors = 0;       ///< toggle bit out of sequence (transfer abandoned)
   uint64_t transfer_id_errors = 0;  ///< continuation frame with another transfer id (frame dropped)

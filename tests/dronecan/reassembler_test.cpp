@@ -152,6 +152,21 @@ TEST_F(ReassemblerTest, IgnoresServicesForOtherNodes) {
   EXPECT_EQ(rx.stats().ignored, 1u);
 }
 
+// Tests that a service request from node 0 (anonymous) is malformed, not delivered: no node could be
+// answered, and re-splitting such a transfer fails (fuzz_dronecan_reassembler's round-trip invariant).
+TEST_F(ReassemblerTest, RejectsServiceFromAnonymousNode) {
+  rx.accept(TransferKind::kServiceRequest, 1, 0xEE468A8121C46A9Eull);
+  rx.set_local_node(10);
+  CanFrame f;
+  f.id = (16u << 24) | (1u << 16) | (1u << 15) | (10u << 8) | (1u << 7) | 0u;  // request 1 to 10 from 0
+  f.length = 2;
+  f.data[0] = 0x55;
+  f.data[1] = 0xC0;
+  EXPECT_FALSE(rx.push(f, 0).has_value());
+  EXPECT_EQ(rx.stats().malformed, 1u);
+  EXPECT_EQ(rx.stats().transfers, 0u);
+}
+
 // Tests that expire forgets idle sessions and counts an abandoned one as a timeout.
 TEST_F(ReassemblerTest, ExpireForgetsIdleSessions) {
   auto fs = frames(20, 1);
