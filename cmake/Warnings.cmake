@@ -19,6 +19,8 @@ if(FLOTILLA_SANITIZE)
 endif()
 if(FLOTILLA_FUZZ)
   # Instrument all of our code for coverage; only the fuzzer executables link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour aborts (instead of printing and going on), so the fuzzer records it as a finding.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
