@@ -14,3 +14,16 @@ target_link_libraries(fuzz_kb_decode PRIVATE flotilla_kb)
 
 flotilla_add_fuzzer(fuzz_gossip_receive fuzz_gossip_receive.cpp)
 target_link_libraries(fuzz_gossip_receive PRIVATE flotilla_kb)
+
+flotilla_add_fuzzer(fuzz_value_text fuzz_value_text.cpp)
+target_link_libraries(fuzz_value_text PRIVATE flotilla_kb flotilla_warnings)
+
+# The UDP shell and the daemon's config (daemon/).
+flotilla_add_fuzzer(fuzz_shell_request fuzz_shell_request.cpp)
+target_link_libraries(fuzz_shell_request PRIVATE flotilla_shell flotilla_warnings)
+
+flotilla_add_fuzzer(fuzz_config fuzz_config.cpp)
+target_link_libraries(fuzz_config PRIVATE flotilla_daemon flotilla_warnings)
+
+flotilla_add_fuzzer(fuzz_config_value fuzz_config_value.cpp)
+target_link_libraries(fuzz_config_value PRIVATE flotilla_daemon flotilla_hal_core flotilla_warnings)
