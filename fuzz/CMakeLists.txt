@@ -27,3 +27,12 @@ target_link_libraries(fuzz_config PRIVATE flotilla_daemon flotilla_warnings)
 
 flotilla_add_fuzzer(fuzz_config_value fuzz_config_value.cpp)
 target_link_libraries(fuzz_config_value PRIVATE flotilla_daemon flotilla_hal_core flotilla_warnings)
+
+# Verification inputs (verify/). The fuzz preset builds no host tools (they need OpenCV), so the parsers'
+# own sources, which do not, are compiled in directly.
+flotilla_add_fuzzer(fuzz_scenario fuzz_scenario.cpp ${PROJECT_SOURCE_DIR}/verify/sil/scenario.cpp
+  ${PROJECT_SOURCE_DIR}/verify/stats/input_spec.cpp ${PROJECT_SOURCE_DIR}/verify/stats/counter_rng.cpp)
+target_link_libraries(fuzz_scenario PRIVATE flotilla_daemon flotilla_warnings)
+
+flotilla_add_fuzzer(fuzz_trials_csv fuzz_trials_csv.cpp ${PROJECT_SOURCE_DIR}/verify/campaign/trial_record.cpp)
+target_link_libraries(fuzz_trials_csv PRIVATE flotilla_kb flotilla_warnings)
