@@ -36,3 +36,13 @@ target_link_libraries(fuzz_scenario PRIVATE flotilla_daemon flotilla_warnings)
 
 flotilla_add_fuzzer(fuzz_trials_csv fuzz_trials_csv.cpp ${PROJECT_SOURCE_DIR}/verify/campaign/trial_record.cpp)
 target_link_libraries(fuzz_trials_csv PRIVATE flotilla_kb flotilla_warnings)
+
+# Hardware protocols (hal/).
+flotilla_add_fuzzer(fuzz_ubx fuzz_ubx.cpp)
+target_link_libraries(fuzz_ubx PRIVATE flotilla_navio2 flotilla_warnings)
+
+flotilla_add_fuzzer(fuzz_nmea fuzz_nmea.cpp)
+target_link_libraries(fuzz_nmea PRIVATE flotilla_platypus flotilla_warnings)
+
+flotilla_add_fuzzer(fuzz_lutra fuzz_lutra.cpp)
+target_link_libraries(fuzz_lutra PRIVATE flotilla_platypus flotilla_warnings)
