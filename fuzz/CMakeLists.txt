@@ -46,3 +46,9 @@ target_link_libraries(fuzz_nmea PRIVATE flotilla_platypus flotilla_warnings)
 
 flotilla_add_fuzzer(fuzz_lutra fuzz_lutra.cpp)
 target_link_libraries(fuzz_lutra PRIVATE flotilla_platypus flotilla_warnings)
+
+flotilla_add_fuzzer(fuzz_dronecan_reassembler fuzz_dronecan_reassembler.cpp)
+target_link_libraries(fuzz_dronecan_reassembler PRIVATE flotilla_dronecan flotilla_warnings)
+
+flotilla_add_fuzzer(fuzz_dronecan_messages fuzz_dronecan_messages.cpp)
+target_link_libraries(fuzz_dronecan_messages PRIVATE flotilla_dronecan flotilla_warnings)
