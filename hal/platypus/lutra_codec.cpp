@@ -45,8 +45,9 @@ Result<SensorReport> decode_report(std::string_view line) {
   const nlohmann::json& body = first.value();
   SensorReport r;
   if (key.size() < 2 || key[0] != 's') return R::failure("report key '" + key + "' is not sN");
+  // N is plain digits: from_chars alone also read "s-2" as channel -2.
   const auto conv = std::from_chars(key.data() + 1, key.data() + key.size(), r.channel);
-  if (conv.ec != std::errc() || conv.ptr != key.data() + key.size()) {
+  if (key[1] < '0' || key[1] > '9' || conv.ec != std::errc() || conv.ptr != key.data() + key.size()) {
     return R::failure("report key '" + key + "' channel is not a number");
   }
   if (!body.is_object()) return R::failure("report " + key + " is not an object");

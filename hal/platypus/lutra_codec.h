@@ -37,7 +37,7 @@ struct SensorReport {
 };
 
 /// Decodes one report line (trailing CR/LF ignored). Fails on non-JSON text, a JSON value that is not
-/// {"sN":{"type":...,"data":...}}, or a channel that is not a number, naming what is missing.
+/// {"sN":{"type":...,"data":...}}, or a channel N that is not plain decimal digits, naming what is missing.
 Result<SensorReport> decode_report(std::string_view line);
 
 }  // namespace flotilla::hal::platypus

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <limits>
 
 namespace flotilla::hal::platypus {
@@ -27,6 +29,17 @@ TEST(LutraCodec, ClampsAndStaysShort) {
 // Tests the arm command.
 TEST(LutraCodec, EncodesArm) {
   EXPECT_EQ(encode_arm(), "{\"e\":{\"cmd\":\"arm\"}}\n");
+}
+
+// Tests that the channel of "sN" must be plain digits (fuzz_lutra found {"s-2":...} decoded as channel -2).
+TEST(LutraCodec, RejectsSignedChannel) {
+  for (const char* key : {"s-2", "s+2", "s 2", "s99999999999"}) {
+    const std::string line = std::string("{\"") + key + "\":{\"type\":\"battery\",\"data\":\"12.3\"}}";
+    const auto r = decode_report(line);
+    ASSERT_FALSE(r.ok()) << line;
+    EXPECT_EQ(r.error(), std::string("report key '") + key + "' channel is not a number");
+  }
+  EXPECT_EQ(decode_report("{\"s07\":{\"type\":\"imu\",\"data\":\"1\"}}").value().channel, 7);
 }
 
 // Tests that a GPS report yields channel, type and the NMEA text.
