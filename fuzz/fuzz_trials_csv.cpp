@@ -58,6 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   write_file(path, text);
   TrialTable table;
   const flotilla::Status s = read_trials_csv(path, table);
+  ::unlink(path.c_str());  // no file is left behind in /dev/shm, whatever the outcome
   if (!s.ok()) {
     FLOTILLA_FUZZ_CHECK(!s.message().empty());
     return 0;
@@ -80,13 +81,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const TrialRecord& r : table.rows) again += format_trial_row(r) + "\n";
   write_file(path, again);
   TrialTable reread;
-  FLOTILLA_FUZZ_CHECK(read_trials_csv(path, reread).ok());
+  const bool reread_ok = read_trials_csv(path, reread).ok();
+  ::unlink(path.c_str());
+  FLOTILLA_FUZZ_CHECK(reread_ok);
   FLOTILLA_FUZZ_CHECK(reread.current_format && !reread.torn_tail);
   FLOTILLA_FUZZ_CHECK(reread.input_names == table.input_names);
   FLOTILLA_FUZZ_CHECK(reread.rows.size() == table.rows.size());
   for (size_t i = 0; i < table.rows.size(); ++i) {
     FLOTILLA_FUZZ_CHECK(format_trial_row(reread.rows[i]) == format_trial_row(table.rows[i]));
   }
-  ::unlink(path.c_str());
   return 0;
 }
