@@ -186,6 +186,29 @@ TEST(CampaignE2e, ReportComparesTheReRunWithTheTrialsRow) {
   EXPECT_NE(log.find("did not repeat on re-run"), std::string::npos) << log;
 }
 
+// Tests that the report puts the paper's figures beside ours (paper.*), attributes on attribute.inputs only,
+// and that `flotilla attribute` takes the scenario's attribute.inputs unless --inputs is given.
+TEST(CampaignE2e, ReportShowsThePapersFiguresAndTheChosenInputs) {
+  const std::string dir = temp_dir("paper");
+  std::string log;
+  auto args = verify_args(dir, "12", "2");
+  args.insert(args.end(), {"--set", "paper.failure_rate=0.0011", "--set", "paper.cv_auc=0.87", "--set",
+                           "paper.reference=Table I, test", "--set", "attribute.inputs=distance"});
+  ASSERT_EQ(run(args, &log), 0) << log;
+  ASSERT_EQ(run({"report", dir, "--out", dir + "/report.md", "--no-trajectory"}, &log), 0) << log;
+  const std::string md = file_text(dir + "/report.md");
+  EXPECT_NE(md.find("| 0.0011 (Table I, test) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(the paper: 0.8700)"), std::string::npos) << md;
+  EXPECT_NE(md.find("Inputs (attribute.inputs): distance."), std::string::npos) << md;
+  EXPECT_EQ(md.find("| guard_x"), std::string::npos) << md;  // not an attribution input
+  ASSERT_EQ(run({"attribute", dir, "--full"}, &log), 0) << log;
+  EXPECT_EQ(log.find("guard_x"), std::string::npos) << log;
+  EXPECT_NE(log.find("distance"), std::string::npos) << log;
+  // --inputs wins over the scenario's list, and a column the trials lack is named.
+  EXPECT_EQ(run({"attribute", dir, "--inputs", "theta0"}, &log), 2) << log;  // a usage error
+  EXPECT_NE(log.find("no input column \"theta0\""), std::string::npos) << log;
+}
+
 // Tests that a lockstep campaign runs unpaced by default (the daemons get the largest time scale), that
 // --paced keeps the scenario's, and that the pace changes nothing in the rows.
 TEST(CampaignE2e, UnpacedByDefaultAndThePaceChangesNothing) {

@@ -265,8 +265,9 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
         o += row;
       }
       o += "\nIn-sample AUC " + f4(a.in_sample_auc) + ", cross-validated AUC " +
-           (a.cv_auc ? f4(*a.cv_auc) : "n/a (" + a.cv_error + ")") + "; " + std::to_string(a.removed.size()) +
-           " terms removed by backward elimination.";
+           (a.cv_auc ? f4(*a.cv_auc) : "n/a (" + a.cv_error + ")") +
+           (c.scenario.paper_cv_auc ? " (the paper: " + f4(*c.scenario.paper_cv_auc) + ")" : std::string()) +
+           "; " + std::to_string(a.removed.size()) + " terms removed by backward elimination.";
       if (!a.fit.warning.empty()) o += " Warning: " + a.fit.warning + ".";
       for (const std::string& why : a.distrust) o += " **Not to be trusted: " + why + ".**";
       o += "\n\n";

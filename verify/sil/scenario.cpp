@@ -97,6 +97,10 @@ Status set_scenario_key(Scenario& s, Defaults& defaults, std::string_view key, s
     double p = 0;
     if (Status st = number(key, value, 0, 1, p); !st.ok()) return st;
     s.paper_failure_rate = p;
+  } else if (key == "paper.cv_auc") {
+    double auc = 0;
+    if (Status st = number(key, value, 0, 1, auc); !st.ok()) return st;
+    s.paper_cv_auc = auc;
   } else if (key == "paper.reference") {
     s.paper_reference = value;
   } else if (key == "outcome.score_collisions") {

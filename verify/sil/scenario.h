@@ -39,6 +39,7 @@ struct Scenario {
       false;  ///< mission.derived_inputs: record the paper's derived inputs (derived_inputs.h)
   std::vector<std::string> attribute_inputs;  ///< attribute.inputs: the columns attribution uses (empty: all)
   std::optional<double> paper_failure_rate;   ///< paper.failure_rate: the paper's figure for this condition
+  std::optional<double> paper_cv_auc;         ///< paper.cv_auc: the paper's cross-validated AUC (Table II)
   std::string paper_reference;  ///< paper.reference: where in the paper, e.g. "Table I, tight-long"
 };
 
