@@ -148,6 +148,7 @@ Status Daemon::init() {
   if (config_.text("transport.mode") != "none") {
     kb::TransportConfig tc;
     if (Status s = transport_config_from(config_, tc); !s.ok()) return s;
+    tc.log_warning = [](const std::string& m) { log_warn(m); };
     if (Status s = kb::GossipTransport::create(*kb_, tc, transport_); !s.ok())
       return Status::error("transport: " + s.message());
     if (lockstep_) {
@@ -396,6 +397,7 @@ std::string Daemon::stats_text() const {
       << "transport.rejected_bad_mac=" << c.rejected_bad_mac << "\n"
       << "transport.rejected_replay=" << c.rejected_replay << "\n"
       << "transport.rejected_malformed=" << c.rejected_malformed << "\n"
+      << "transport.rejected_duplicate_id=" << c.rejected_duplicate_id << "\n"
       << "transport.dropped_injected=" << c.dropped_injected << "\n";
   }
   return o.str();

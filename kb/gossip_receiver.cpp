@@ -26,6 +26,9 @@ DatagramVerdict GossipReceiver::count(DatagramVerdict verdict) {
     case DatagramVerdict::kOwn:
       C::add(counters_.ignored_own);
       break;
+    case DatagramVerdict::kDuplicateId:
+      C::add(counters_.rejected_duplicate_id);
+      break;
     case DatagramVerdict::kBadLength:
       C::add(counters_.rejected_bad_length);
       break;
@@ -82,7 +85,16 @@ DatagramVerdict GossipReceiver::handle_datagram(std::span<const uint8_t> datagra
   const bool has_mac = (h.flags & kFlagAuthenticated) != 0;
   if (key_.has_value() != has_mac) return count(DatagramVerdict::kBadMac);
   if (key_.has_value() && !verify_mac(datagram, *key_)) return count(DatagramVerdict::kBadMac);
-  if (h.sender == self_) return count(DatagramVerdict::kOwn);
+  if (h.sender == self_) {
+    // Our id, verified: our own datagram looped back, unless it comes from another boot epoch, which only
+    // another process writing as us (two installs with one agent.id) or a replay of an earlier boot sends.
+    if (!own_epoch_ || h.epoch == *own_epoch_) return count(DatagramVerdict::kOwn);
+    if (!duplicate_reported_) {
+      duplicate_reported_ = true;
+      if (on_duplicate_) on_duplicate_(h.epoch);
+    }
+    return count(DatagramVerdict::kDuplicateId);
+  }
 
   auto found = windows_.find(h.sender);
   if (found != windows_.end() && !found->second.window.check(h.epoch, h.sequence)) {

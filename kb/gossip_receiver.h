@@ -21,8 +21,9 @@ namespace flotilla::kb {
 
 /// What handle_datagram() did with one datagram (each rejection has a counter of the same name).
 enum class DatagramVerdict : uint8_t {
-  kAccepted,  ///< verified and decoded; every record offered to the KB (applied or stale)
-  kOwn,       ///< our own datagram looped back: ignored
+  kAccepted,     ///< verified and decoded; every record offered to the KB (applied or stale)
+  kOwn,          ///< our own datagram looped back: ignored
+  kDuplicateId,  ///< our sender id from another boot epoch: another agent uses our agent id; ignored
   kBadLength,
   kBadMagic,
   kBadVersion,
@@ -38,6 +39,10 @@ class GossipReceiver {
   /// Called for every record received in an accepted datagram: `applied` when it won the merge, else it was
   /// stale (the KB already held that version or a newer one).
   using AppliedObserver = std::function<void(const Record& record, bool applied)>;
+  /// Called once, on the first verified datagram that carries our sender id and a boot epoch other than
+  /// ours, with that epoch: another agent runs with our agent id (or our datagrams of an earlier boot are
+  /// replayed). Later ones are only counted.
+  using DuplicateIdObserver = std::function<void(uint64_t other_epoch)>;
 
   /// A receiver for fleet `domain` that ignores datagrams from `self` and, when `key` is given, accepts only
   /// datagrams carrying a valid MAC under it (and, without a key, only datagrams without one). Datagrams
@@ -61,6 +66,14 @@ class GossipReceiver {
   /// Sets the observer of received records (call before the receive thread starts).
   void set_observer(AppliedObserver observer) { observer_ = std::move(observer); }
 
+  /// Sets this agent's own boot epoch and who hears of a duplicate agent id (call before the receive thread
+  /// starts). Until it is set, every verified datagram with our sender id counts as our own (ignored_own);
+  /// from then on only those with `epoch` do, and the others are rejected_duplicate_id.
+  void set_own_epoch(uint64_t epoch, DuplicateIdObserver on_duplicate) {
+    own_epoch_ = epoch;
+    on_duplicate_ = std::move(on_duplicate);
+  }
+
   /// Number of senders with a replay window (bounded by kMaxSenders).
   size_t sender_count() const { return windows_.size(); }
 
@@ -79,6 +92,9 @@ class GossipReceiver {
   const size_t max_datagram_;
   const uint64_t max_clock_ahead_;
   AppliedObserver observer_;
+  std::optional<uint64_t> own_epoch_;
+  DuplicateIdObserver on_duplicate_;
+  bool duplicate_reported_ = false;
   std::atomic<bool> resync_requested_{false};
   struct SenderState {
     ReplayWindow window;

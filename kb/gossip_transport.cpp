@@ -97,6 +97,12 @@ Status GossipTransport::create(KnowledgeBase& kb, const TransportConfig& config,
   if (!t->wake_) return Status::error(std::string("eventfd: ") + std::strerror(errno));
   t->receiver_ = std::make_unique<GossipReceiver>(kb, config.domain, t->self_, t->key_, t->counters_,
                                                   config.max_datagram, config.max_clock_ahead);
+  t->receiver_->set_own_epoch(t->epoch_, [raw = t.get()](uint64_t other_epoch) {
+    raw->warn("gossip: another process is sending as agent " + raw->config_.agent_id + " (boot epoch " +
+              std::to_string(other_epoch) + ", ours " + std::to_string(raw->epoch_) +
+              "): two agents share one agent.id; its datagrams are ignored and counted as "
+              "rejected_duplicate_id (logged once)");
+  });
   if (!t->key_ && config.warn_unauthenticated) {
     std::fprintf(stderr,
                  "gossip: agent %s domain %s is UNAUTHENTICATED (no key_file): any host on the network can "
@@ -105,6 +111,14 @@ Status GossipTransport::create(KnowledgeBase& kb, const TransportConfig& config,
   }
   out = std::move(t);
   return Status();
+}
+
+void GossipTransport::warn(const std::string& message) const {
+  if (config_.log_warning) {
+    config_.log_warning(message);
+  } else {
+    std::fprintf(stderr, "%s\n", message.c_str());
+  }
 }
 
 GossipTransport::~GossipTransport() {

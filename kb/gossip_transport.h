@@ -113,6 +113,7 @@ class GossipTransport {
   size_t drain(ReceiveBatch& batch, double now_s);              // reads the socket dry, batch by batch
   void admit(std::span<const uint8_t> datagram, double now_s);  // through fault injection to on_datagram
   void transmit(std::span<const Record> records, uint8_t flags);
+  void warn(const std::string& message) const;  // through config_.log_warning, or to stderr
 
   KnowledgeBase& kb_;
   const TransportConfig config_;

@@ -27,6 +27,7 @@ struct TransportCounters {
   uint64_t resyncs_sent = 0;              ///< full re-sends of this agent's own globals
   uint64_t resync_requests_sent = 0;      ///< resync request datagrams sent
   uint64_t ignored_own = 0;               ///< our own datagrams looped back (broadcast/multicast)
+  uint64_t rejected_duplicate_id = 0;     ///< our sender id from another boot epoch (an agent id used twice)
   uint64_t send_errors = 0;               ///< sendto failures (datagram lost, never retried)
   uint64_t records_too_large = 0;         ///< records that cannot fit one max_datagram datagram (never sent)
   uint64_t resync_requests_received = 0;  ///< valid resync requests from peers
@@ -38,7 +39,7 @@ struct AtomicTransportCounters {
       records_stale{0}, records_clock_ahead{0}, rejected_bad_length{0}, rejected_bad_magic{0},
       rejected_bad_version{0}, rejected_foreign_domain{0}, rejected_bad_mac{0}, rejected_replay{0},
       rejected_malformed{0}, dropped_injected{0}, resyncs_sent{0}, resync_requests_sent{0}, ignored_own{0},
-      send_errors{0}, records_too_large{0}, resync_requests_received{0};
+      rejected_duplicate_id{0}, send_errors{0}, records_too_large{0}, resync_requests_received{0};
 
   /// Adds `n` to `counter` (relaxed).
   static void add(std::atomic<uint64_t>& counter, uint64_t n = 1) {
@@ -67,6 +68,7 @@ struct AtomicTransportCounters {
     c.resyncs_sent = r(resyncs_sent);
     c.resync_requests_sent = r(resync_requests_sent);
     c.ignored_own = r(ignored_own);
+    c.rejected_duplicate_id = r(rejected_duplicate_id);
     c.send_errors = r(send_errors);
     c.records_too_large = r(records_too_large);
     c.resync_requests_received = r(resync_requests_received);

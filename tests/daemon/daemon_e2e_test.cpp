@@ -537,5 +537,32 @@ TEST(DaemonGossip, RecordWithAClockFarAheadIsRefusedAndCounted) {
   EXPECT_EQ(forged->find("fleet.forged=1"), std::string::npos) << *forged;
 }
 
+// Tests that two daemons started with the same agent.id (the shipped config sets boat1 everywhere) each
+// notice the other: one warning in the log, and transport.rejected_duplicate_id counts its datagrams in
+// `stats` (issue 15, defect 18).
+TEST(DaemonGossip, DuplicateAgentIdIsLoggedOnceAndCounted) {
+  const std::string dir = make_temp_dir();
+  const Node a{"boat1", free_udp_port(), free_udp_port()};
+  const Node b{"boat1", free_udp_port(), free_udp_port()};
+  Process pa(daemon_args(a, {b}), dir + "/a.log");
+  Process pb(daemon_args(b, {a}), dir + "/b.log");
+  ASSERT_TRUE(wait_ready(a.shell_port)) << pa.log();
+  ASSERT_TRUE(wait_ready(b.shell_port)) << pb.log();
+  const std::string warning = "two agents share one agent.id";
+  for (const auto& [node, process] : {std::pair{&a, &pa}, std::pair{&b, &pb}}) {
+    double counted = 0;
+    for (int i = 0; i < 100 && counted < 2; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      counted = stat_number(udp_request(node->shell_port, "stats", 500).value_or(""),
+                            "transport.rejected_duplicate_id");
+    }
+    EXPECT_GE(counted, 2.0) << process->log();
+    const std::string log = process->log();
+    const size_t first = log.find(warning);
+    ASSERT_NE(first, std::string::npos) << log;
+    EXPECT_EQ(log.find(warning, first + 1), std::string::npos) << "logged more than once:\n" << log;
+  }
+}
+
 }  // namespace
 }  // namespace flotilla::testing

@@ -86,6 +86,26 @@ TEST_P(GossipReceiverTest, IgnoresItsOwnDatagrams) {
   EXPECT_FALSE(kb_.get("fleet.x").has_value());
 }
 
+// Tests that a verified datagram with our sender id from another boot epoch (a second daemon with our
+// agent.id) is ignored, counted each time and reported once, while our own epoch is still just our own
+// (issue 15, defect 18).
+TEST_P(GossipReceiverTest, ReportsADuplicateAgentIdOnce) {
+  std::vector<uint64_t> reported;
+  receiver_.set_own_epoch(5, [&](uint64_t other) { reported.push_back(other); });
+  auto as_self = [&](uint64_t epoch, uint64_t seq) {
+    return receiver_.handle_datagram(
+        datagram({Record{"fleet.twin", 1.0, {seq, kSelf}}}, seq, epoch, "flotilla", kSelf));
+  };
+  EXPECT_EQ(as_self(/*epoch=*/7, 1), DatagramVerdict::kDuplicateId);
+  EXPECT_EQ(as_self(/*epoch=*/7, 2), DatagramVerdict::kDuplicateId);
+  EXPECT_EQ(as_self(/*epoch=*/3, 1), DatagramVerdict::kDuplicateId);
+  EXPECT_EQ(as_self(/*epoch=*/5, 1), DatagramVerdict::kOwn);
+  EXPECT_EQ(reported, std::vector<uint64_t>{7});
+  EXPECT_EQ(c_.rejected_duplicate_id.load(), 3u);
+  EXPECT_EQ(c_.ignored_own.load(), 1u);
+  EXPECT_FALSE(kb_.get("fleet.twin").has_value());
+}
+
 // Tests that flipping any single bit of a keyed datagram is caught (counted, KB unchanged).
 TEST_P(GossipReceiverTest, FlippedBitIsRejected) {
   if (!keyed()) GTEST_SKIP() << "without a key a flipped value bit is undetectable by design";
