@@ -383,22 +383,9 @@ std::string Daemon::stats_text() const {
     << "failsafe.comm_trips=" << f.comm_trips << "\n";
   if (transport_) {
     const kb::TransportCounters c = transport_->counters();
-    o << "transport.datagrams_in=" << c.datagrams_in << "\n"
-      << "transport.datagrams_out=" << c.datagrams_out << "\n"
-      << "transport.bytes_in=" << c.bytes_in << "\n"
-      << "transport.bytes_out=" << c.bytes_out << "\n"
-      << "transport.records_applied=" << c.records_applied << "\n"
-      << "transport.records_stale=" << c.records_stale << "\n"
-      << "transport.records_clock_ahead=" << c.records_clock_ahead << "\n"
-      << "transport.rejected_bad_length=" << c.rejected_bad_length << "\n"
-      << "transport.rejected_bad_magic=" << c.rejected_bad_magic << "\n"
-      << "transport.rejected_bad_version=" << c.rejected_bad_version << "\n"
-      << "transport.rejected_foreign_domain=" << c.rejected_foreign_domain << "\n"
-      << "transport.rejected_bad_mac=" << c.rejected_bad_mac << "\n"
-      << "transport.rejected_replay=" << c.rejected_replay << "\n"
-      << "transport.rejected_malformed=" << c.rejected_malformed << "\n"
-      << "transport.rejected_duplicate_id=" << c.rejected_duplicate_id << "\n"
-      << "transport.dropped_injected=" << c.dropped_injected << "\n";
+    for (const kb::TransportCounterField& counter : kb::kTransportCounterFields)
+      o << "transport." << counter.name << "=" << c.*counter.field << "\n";
+    o << "transport.kernel_drops=" << transport_->kernel_drops() << "\n";
   }
   return o.str();
 }

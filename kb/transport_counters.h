@@ -2,8 +2,10 @@
 // dropped.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
+#include <string_view>
 
 namespace flotilla::kb {
 
@@ -32,6 +34,41 @@ struct TransportCounters {
   uint64_t records_too_large = 0;         ///< records that cannot fit one max_datagram datagram (never sent)
   uint64_t resync_requests_received = 0;  ///< valid resync requests from peers
 };
+
+/// One counter: its name (`stats` prints it as `transport.<name>`; docs/PROTOCOL.md, "Counters") and field.
+struct TransportCounterField {
+  std::string_view name;
+  uint64_t TransportCounters::*field;
+};
+
+/// Every counter, in the order `stats` prints them. A new counter goes here too (a static_assert checks the
+/// count); names never change meaning.
+inline constexpr std::array<TransportCounterField, 22> kTransportCounterFields = {{
+    {"datagrams_in", &TransportCounters::datagrams_in},
+    {"datagrams_out", &TransportCounters::datagrams_out},
+    {"bytes_in", &TransportCounters::bytes_in},
+    {"bytes_out", &TransportCounters::bytes_out},
+    {"records_applied", &TransportCounters::records_applied},
+    {"records_stale", &TransportCounters::records_stale},
+    {"records_clock_ahead", &TransportCounters::records_clock_ahead},
+    {"records_too_large", &TransportCounters::records_too_large},
+    {"rejected_bad_length", &TransportCounters::rejected_bad_length},
+    {"rejected_bad_magic", &TransportCounters::rejected_bad_magic},
+    {"rejected_bad_version", &TransportCounters::rejected_bad_version},
+    {"rejected_foreign_domain", &TransportCounters::rejected_foreign_domain},
+    {"rejected_bad_mac", &TransportCounters::rejected_bad_mac},
+    {"rejected_replay", &TransportCounters::rejected_replay},
+    {"rejected_malformed", &TransportCounters::rejected_malformed},
+    {"rejected_duplicate_id", &TransportCounters::rejected_duplicate_id},
+    {"ignored_own", &TransportCounters::ignored_own},
+    {"dropped_injected", &TransportCounters::dropped_injected},
+    {"send_errors", &TransportCounters::send_errors},
+    {"resyncs_sent", &TransportCounters::resyncs_sent},
+    {"resync_requests_sent", &TransportCounters::resync_requests_sent},
+    {"resync_requests_received", &TransportCounters::resync_requests_received},
+}};
+static_assert(sizeof(TransportCounters) == kTransportCounterFields.size() * sizeof(uint64_t),
+              "every TransportCounters field must be listed in kTransportCounterFields");
 
 /// The live counters, updated from the send and receive threads with relaxed atomics.
 struct AtomicTransportCounters {

@@ -9,5 +9,6 @@ flotilla_add_test(daemon_e2e_tests
   SOURCES daemon_e2e_test.cpp systemd_notify_test.cpp process.cpp
   LIBS flotilla_kb)
 target_compile_definitions(daemon_e2e_tests PRIVATE FLOTILLAD_PATH="$<TARGET_FILE:flotillad>"
+  FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLOTILLA_EMULATOR="${CMAKE_CROSSCOMPILING_EMULATOR}")
 add_dependencies(daemon_e2e_tests flotillad)

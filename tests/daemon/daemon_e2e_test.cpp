@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "kb/gossip_wire.h"
+#include "kb/transport_counters.h"
 #include "process.h"
 
 namespace flotilla::testing {
@@ -562,6 +563,41 @@ TEST(DaemonGossip, DuplicateAgentIdIsLoggedOnceAndCounted) {
     ASSERT_NE(first, std::string::npos) << log;
     EXPECT_EQ(log.find(warning, first + 1), std::string::npos) << "logged more than once:\n" << log;
   }
+}
+
+std::string read_doc(const std::string& name) {
+  std::ifstream in(std::string(FLOTILLA_SOURCE_DIR) + "/docs/" + name);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Tests that `stats` shows every transport counter (ignored_own and records_too_large were missing) and that
+// every line it prints is documented: transport.* in docs/PROTOCOL.md, the others in docs/SHELL.md
+// (issue 15, defect 15).
+TEST(DaemonShell, StatsShowsEveryCounterAndEachIsDocumented) {
+  const std::string dir = make_temp_dir();
+  const Node n{"boat1", free_udp_port(), free_udp_port()};
+  Process p(daemon_args(n, {}), dir + "/boat1.log");
+  ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
+  const std::string stats = "\n" + udp_request(n.shell_port, "stats", 2000).value_or("");
+  for (const kb::TransportCounterField& f : kb::kTransportCounterFields)
+    EXPECT_NE(stats.find("\ntransport." + std::string(f.name) + "="), std::string::npos) << f.name << stats;
+
+  const std::string protocol = read_doc("PROTOCOL.md"), shell = read_doc("SHELL.md");
+  ASSERT_FALSE(protocol.empty());
+  ASSERT_FALSE(shell.empty());
+  size_t lines = 0;
+  for (size_t at = 1; at < stats.size();) {
+    const size_t eol = stats.find('\n', at);
+    const std::string key = stats.substr(at, stats.find('=', at) - at);
+    at = eol == std::string::npos ? stats.size() : eol + 1;
+    ++lines;
+    if (key.starts_with("transport.")) {
+      EXPECT_NE(protocol.find("`" + key.substr(10) + "`"), std::string::npos) << key << " not in PROTOCOL.md";
+    } else {
+      EXPECT_NE(shell.find("`" + key + "`"), std::string::npos) << key << " not in SHELL.md";
+    }
+  }
+  EXPECT_GT(lines, 40u) << stats;
 }
 
 }  // namespace

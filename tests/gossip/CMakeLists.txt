@@ -3,3 +3,4 @@ flotilla_add_test(gossip_tests
           gossip_wire_test.cpp gossip_receiver_test.cpp protocol_doc_test.cpp gossip_transport_test.cpp
           lockstep_inbox_test.cpp gossip_lockstep_test.cpp
   LIBS flotilla_kb)
+target_compile_definitions(gossip_tests PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

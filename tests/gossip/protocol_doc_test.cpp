@@ -6,9 +6,13 @@
 #include <sys/socket.h>
 
 #include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 #include "gossip_test_util.h"
 #include "kb/gossip_transport.h"
+#include "kb/transport_counters.h"
 
 namespace flotilla::kb {
 namespace {
@@ -122,6 +126,34 @@ TEST(ProtocolDocTest, TransportAppliesAHandAssembledKeyedDatagram) {
 TEST(ProtocolDocTest, SenderIdMatchesWriterId) {
   EXPECT_EQ(doc_sender_id("boat1"), writer_id_for("boat1"));
   EXPECT_EQ(doc_sender_id(""), writer_id_for(""));
+}
+
+// Tests that the counter table names every TransportCounters field exactly once (the static_assert checks the
+// count; this checks that no two entries share a name or a field).
+TEST(ProtocolDocTest, CounterTableNamesEveryFieldOnce) {
+  TransportCounters c;
+  std::set<std::string_view> names;
+  uint64_t n = 0;
+  for (const TransportCounterField& f : kTransportCounterFields) {
+    EXPECT_TRUE(names.insert(f.name).second) << f.name;
+    c.*f.field = ++n;
+  }
+  n = 0;
+  for (const TransportCounterField& f : kTransportCounterFields) EXPECT_EQ(c.*f.field, ++n) << f.name;
+}
+
+// Tests that docs/PROTOCOL.md's "Counters" table lists every transport counter (issue 15, defect 15).
+TEST(ProtocolDocTest, DocumentsEveryCounter) {
+  std::ifstream in(std::string(FLOTILLA_SOURCE_DIR) + "/docs/PROTOCOL.md");
+  ASSERT_TRUE(in);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string doc = buf.str();
+  const size_t section = doc.find("\n## Counters\n");
+  ASSERT_NE(section, std::string::npos);
+  const std::string table = doc.substr(section, doc.find("\n## ", section + 1) - section);
+  for (const TransportCounterField& f : kTransportCounterFields)
+    EXPECT_NE(table.find("| `" + std::string(f.name) + "` |"), std::string::npos) << f.name;
 }
 
 }  // namespace
