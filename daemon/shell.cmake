@@ -3,6 +3,7 @@ add_library(flotilla_shell STATIC
   ${CMAKE_CURRENT_LIST_DIR}/request_mac.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shell_commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shell_server.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/shell_source_limit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/flotctl_client.cpp
   ${CMAKE_CURRENT_LIST_DIR}/flotctl_cli.cpp
 )

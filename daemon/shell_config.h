@@ -21,6 +21,9 @@ struct ShellConfig {
   bool allow_set = false;               ///< whether `set` and `algorithm` are allowed at all
   std::string key_file;                 ///< request key (kb/key_file.h rules); empty = no MAC needed
   double max_requests_per_s = 500;      ///< token-bucket rate (burst: one second's worth); excess dropped
+  /// The same, for each source address (taken first, so a flooder's dropped datagrams cost the others
+  /// nothing); at most the global rate makes sense.
+  double max_requests_per_source_per_s = 100;
 };
 
 /// Named arguments of an algorithm switch, in request order ("k=v" -> {"k", "v"}).

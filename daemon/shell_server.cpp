@@ -47,6 +47,10 @@ Status ShellServer::create(kb::KnowledgeBase& kb, const ShellConfig& cfg, ShellH
     return Status::error("shell.max_requests_per_s: " + std::to_string(cfg.max_requests_per_s) +
                          " must be a finite number > 0");
   }
+  if (!(cfg.max_requests_per_source_per_s > 0) || !std::isfinite(cfg.max_requests_per_source_per_s)) {
+    return Status::error("shell.max_requests_per_source_per_s: " +
+                         std::to_string(cfg.max_requests_per_source_per_s) + " must be a finite number > 0");
+  }
   if (::sodium_init() < 0) return Status::error("shell: libsodium failed to initialise");
   RequestKey key{};
   if (!cfg.key_file.empty()) {
@@ -86,6 +90,8 @@ ShellServer::ShellServer(kb::KnowledgeBase& kb, const ShellConfig& cfg, ShellHoo
       cfg_(cfg),
       hooks_(std::move(hooks)),
       allow_set_(cfg.allow_set),
+      per_source_(cfg.max_requests_per_source_per_s, std::max(1.0, cfg.max_requests_per_source_per_s),
+                  TokenBucket::Clock::now()),
       bucket_(cfg.max_requests_per_s, std::max(1.0, cfg.max_requests_per_s), TokenBucket::Clock::now()) {}
 
 ShellServer::~ShellServer() {
@@ -142,11 +148,13 @@ void ShellServer::handle_datagram(std::string_view data, size_t real_size, const
     dropped_oversized_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
-  if (!bucket_.take(TokenBucket::Clock::now())) {
+  const auto* sa = static_cast<const sockaddr_in*>(from);
+  // The source's own bucket first: what it refuses costs the other sources nothing.
+  const auto now = TokenBucket::Clock::now();
+  if (!per_source_.take(ntohl(sa->sin_addr.s_addr), now) || !bucket_.take(now)) {
     dropped_rate_limited_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
-  const auto* sa = static_cast<const sockaddr_in*>(from);
   const bool loopback = sa->sin_family == AF_INET && (ntohl(sa->sin_addr.s_addr) >> 24) == 127;
   const std::string reply = execute(data, loopback, /* authenticated = */ false);
   // Best effort, like any UDP reply: a full send buffer drops it and the client times out.

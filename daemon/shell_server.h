@@ -1,7 +1,8 @@
 // The UDP shell: one text request per datagram, one reply datagram (docs/SHELL.md).
 //
 // It runs on its own thread and touches only the thread-safe KnowledgeBase and the ShellHooks, never the
-// daemon loop, so a flood costs at most a token bucket's worth of requests per second and cannot stall it.
+// daemon loop, so a flood costs at most a token bucket's worth of requests per second and cannot stall it;
+// each source address has a bucket of its own too, so one flooding host cannot starve the other clients.
 #pragma once
 
 #include <atomic>
@@ -16,6 +17,7 @@
 #include "daemon/request_mac.h"
 #include "daemon/shell_config.h"
 #include "daemon/shell_rate_limit.h"
+#include "daemon/shell_source_limit.h"
 #include "kb/knowledge_base.h"
 #include "kb/status.h"
 #include "kb/unique_fd.h"
@@ -73,7 +75,8 @@ class ShellServer {
 
   std::mutex execute_mutex_;
   std::optional<RequestVerifier> verifier_;  // set iff cfg_.key_file is; guarded by execute_mutex_
-  TokenBucket bucket_;                       // shell thread only
+  SourceRateLimit per_source_;               // shell thread only
+  TokenBucket bucket_;                       // shell thread only: all sources together
 
   std::atomic<uint64_t> requests_{0};
   std::atomic<uint64_t> errors_{0};

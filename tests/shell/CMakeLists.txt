@@ -3,7 +3,7 @@ if(NOT TARGET flotilla_shell)
   return()
 endif()
 flotilla_add_test(shell_tests
-  SOURCES value_text_test.cpp request_mac_test.cpp shell_rate_limit_test.cpp shell_execute_test.cpp
+  SOURCES value_text_test.cpp request_mac_test.cpp shell_rate_limit_test.cpp shell_source_limit_test.cpp shell_execute_test.cpp
           shell_udp_test.cpp flotctl_test.cpp shell_test_support.cpp
   LIBS flotilla_shell)
 add_dependencies(shell_tests flotctl)

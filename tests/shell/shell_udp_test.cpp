@@ -1,4 +1,11 @@
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include "daemon/shell_commands.h"
 #include "daemon/shell_server.h"
@@ -67,6 +74,44 @@ TEST_F(ShellUdpTest, FloodIsDroppedAndTheShellStaysResponsive) {
   const auto c = server_->counters();
   EXPECT_GT(c.dropped_rate_limited, 0u) << "requests " << c.requests;
   EXPECT_LT(c.requests, 5000u);
+}
+
+// Tests that a client keeps getting every reply while another address floods the shell: the flooder is held
+// to its own per-source budget and cannot drain the global one (it used to get 32 of 40 replies) (issue 15,
+// defect 12).
+TEST_F(ShellUdpTest, AFlooderDoesNotStarveAnotherClient) {
+  ShellConfig cfg;
+  cfg.max_requests_per_s = 50;
+  cfg.max_requests_per_source_per_s = 10;
+  start(cfg);
+  // The flooder sends from 127.0.0.2 (all of 127/8 is loopback), 2000 datagrams/s: far over both limits,
+  // well under what the shell thread drops per second, so the kernel never has to drop the probe's.
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in from{}, to{};
+  from.sin_family = to.sin_family = AF_INET;
+  ::inet_pton(AF_INET, "127.0.0.2", &from.sin_addr);
+  ::inet_pton(AF_INET, "127.0.0.1", &to.sin_addr);
+  to.sin_port = htons(server_->bound_port());
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&from), sizeof(from)), 0);
+  std::atomic<bool> flooding{true};
+  std::thread flooder([&] {
+    const std::string request = "get agent.boat1.location";
+    while (flooding.load()) {
+      (void)::sendto(fd, request.data(), request.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof(to));
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the global bucket would be empty by now
+  UdpPeer probe(server_->bound_port());
+  int answered = 0;
+  // 8 requests: within the probe's own per-source burst of 10.
+  for (int k = 0; k < 8; ++k) answered += probe.ask("get agent.boat1.location", 1000).has_value() ? 1 : 0;
+  flooding.store(false);
+  flooder.join();
+  ::close(fd);
+  EXPECT_EQ(answered, 8);
+  EXPECT_GT(server_->counters().dropped_rate_limited, 0u);
 }
 
 }  // namespace
