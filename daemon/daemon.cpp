@@ -169,6 +169,7 @@ Status Daemon::init() {
     sc.key_file = config_.text("transport.key_file");
     ShellHooks hooks;
     hooks.stats = [this] { return stats_text(); };
+    hooks.owned_key = [this](std::string_view key) { return owned_key_reason(key); };
     hooks.switch_algorithm = [this](const std::string& name,
                                     const std::vector<std::pair<std::string, std::string>>& a) {
       return switch_algorithm_request(name, a);
@@ -357,6 +358,22 @@ void Daemon::reload() {
   config_ = std::move(next);
   publish_figures();
   log_info("SIGHUP: configuration reloaded");
+}
+
+std::string Daemon::owned_key_reason(std::string_view key) const {
+  // What the loop writes itself, every tick or on every switch: a shell write would be overwritten at once.
+  const std::string prefix = "agent." + agent_id_ + ".";
+  if (!key.starts_with(prefix)) return {};
+  const std::string_view rest = key.substr(prefix.size());
+  for (std::string_view owned : {"location", "heading", "speed", "battery", "status", "time", "truth"}) {
+    if (rest == owned) return "this daemon publishes it from the platform every tick; it cannot be set";
+  }
+  if (rest == "algorithm.active" || rest == "algorithm.error") {
+    return "this daemon writes it when it switches algorithm; set " + prefix +
+           "algorithm (or use algorithm "
+           "NAME) instead";
+  }
+  return {};
 }
 
 std::string Daemon::stats_text() const {

@@ -52,6 +52,7 @@ class Daemon {
   void save_snapshot_now();
   void publish_figures();
   std::string stats_text() const;
+  std::string owned_key_reason(std::string_view key) const;  // the shell's ShellHooks::owned_key
   Status switch_algorithm_request(const std::string& name,
                                   const std::vector<std::pair<std::string, std::string>>& args);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <variant>
 #include <vector>
 
 #include "kb/value_text.h"
@@ -107,8 +109,27 @@ std::string handle_set(ShellContext& ctx, std::string_view args) {
   std::string_view key = take_word(rest);
   if (key.empty() || rest.empty()) return usage_error("set");
   if (auto bad = key_problem(key); !bad.empty()) return bad;
+  if (ctx.hooks.owned_key) {
+    if (const std::string why = ctx.hooks.owned_key(key); !why.empty())
+      return shell_error("key " + kb::quote_text(key) + ": " + why);
+  }
   kb::Value value;
   if (Status s = kb::parse_value(rest, value); !s.ok()) return shell_error(s.message());
+  // Readers of a key expect the type it has (get_double() of a string is nothing): a write that changes it
+  // would look done and then be ignored. (A remote record may still change a type: the fleet's merge rule.)
+  if (const std::optional<kb::Value> held = ctx.kb.get(key);
+      held && kb::type_of(*held) != kb::type_of(value)) {
+    std::string hint;  // integers written to a double key: show the double spelling
+    if (const auto* i = std::get_if<int64_t>(&value); i && std::holds_alternative<double>(*held)) {
+      hint = " (write " + kb::format_value(kb::Value(static_cast<double>(*i))) + ")";
+    } else if (const auto* a = std::get_if<std::vector<int64_t>>(&value);
+               a && std::holds_alternative<std::vector<double>>(*held)) {
+      hint = " (write " + kb::format_value(kb::Value(std::vector<double>(a->begin(), a->end()))) + ")";
+    }
+    return shell_error(
+        "key " + kb::quote_text(key) + " holds " + std::string(kb::type_name(kb::type_of(*held))) + ", not " +
+        std::string(kb::type_name(kb::type_of(value))) + ": set may not change a key's type" + hint);
+  }
   const std::string text = kb::format_value(value);
   if (Status s = ctx.kb.set(key, std::move(value)); !s.ok()) return shell_error(s.message());
   // Written: the reply must say so even when the echo cannot fit one datagram (an ERR would say it failed).

@@ -600,5 +600,21 @@ TEST(DaemonShell, StatsShowsEveryCounterAndEachIsDocumented) {
   EXPECT_GT(lines, 40u) << stats;
 }
 
+// Tests that the daemon's shell refuses writes to what the daemon publishes itself (they used to reply
+// success and be overwritten at the next tick) and keeps other agent keys writable (issue 15, defect 13).
+TEST(DaemonShell, SetRefusesKeysTheDaemonOwns) {
+  const std::string dir = make_temp_dir();
+  const Node n{"boat1", free_udp_port(), free_udp_port()};
+  Process p(daemon_args(n, {}), dir + "/boat1.log");
+  ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
+  for (const std::string key :
+       {"agent.boat1.speed", "agent.boat1.location", "agent.boat1.algorithm.active"}) {
+    const std::string reply = udp_request(n.shell_port, "set " + key + " 1.5").value_or("");
+    EXPECT_TRUE(reply.starts_with("ERR key \"" + key + "\": this daemon ")) << reply;
+  }
+  EXPECT_EQ(udp_request(n.shell_port, "set agent.boat1.note 1.5").value_or(""), "agent.boat1.note=1.5\n");
+  EXPECT_EQ(udp_request(n.shell_port, "set agent.boat2.speed 1.5").value_or(""), "agent.boat2.speed=1.5\n");
+}
+
 }  // namespace
 }  // namespace flotilla::testing

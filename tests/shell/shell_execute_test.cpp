@@ -131,6 +131,41 @@ TEST_F(ShellExecuteTest, SetWritesTheParsedValue) {
   EXPECT_EQ(kb_.get("note"), kb::Value(std::string("two words")));
 }
 
+// Tests that set refuses, with one ERR naming the key, a key the daemon says it owns (it would overwrite the
+// write at once), and writes nothing (issue 15, defect 13).
+TEST_F(ShellExecuteTest, SetRefusesAKeyTheDaemonOwns) {
+  ShellHooks hooks;
+  hooks.owned_key = [](std::string_view key) {
+    return key == "agent.boat1.speed" ? std::string("published every tick") : std::string();
+  };
+  std::unique_ptr<ShellServer> server;
+  ASSERT_TRUE(ShellServer::create(kb_, with_set(), std::move(hooks), server).ok());
+  ASSERT_TRUE(kb_.set("agent.boat1.speed", kb::Value(0.5)).ok());
+  EXPECT_EQ(run(*server, "set agent.boat1.speed 1.5"),
+            "ERR key \"agent.boat1.speed\": published every tick\n");
+  EXPECT_EQ(kb_.get("agent.boat1.speed"), kb::Value(0.5));
+  EXPECT_EQ(run(*server, "set agent.boat1.note 1.5"), "agent.boat1.note=1.5\n");
+}
+
+// Tests that set refuses a write that would change a key's type, naming both types (with the double
+// spelling of an integer), and keeps the old value; the same type is still written (issue 15, defect 13).
+TEST_F(ShellExecuteTest, SetRefusesATypeChange) {
+  auto server = make(with_set());
+  ASSERT_EQ(run(*server, "set fleet.speed 2.5"), "fleet.speed=2.5\n");
+  EXPECT_EQ(run(*server, "set fleet.speed 3"),
+            "ERR key \"fleet.speed\" holds double, not int64: set may not change a key's type (write 3.0)\n");
+  EXPECT_EQ(run(*server, "set fleet.speed \"fast\""),
+            "ERR key \"fleet.speed\" holds double, not string: set may not change a key's type\n");
+  EXPECT_EQ(run(*server, "set fleet.speed [1,2]"),
+            "ERR key \"fleet.speed\" holds double, not int64[]: set may not change a key's type\n");
+  EXPECT_EQ(kb_.get("fleet.speed"), kb::Value(2.5));
+  EXPECT_EQ(run(*server, "set fleet.speed 3.0"), "fleet.speed=3.0\n");
+  ASSERT_EQ(run(*server, "set fleet.path [1.5,2.5]"), "fleet.path=[1.5,2.5]\n");
+  EXPECT_EQ(run(*server, "set fleet.path [1,2]"),
+            "ERR key \"fleet.path\" holds double[], not int64[]: set may not change a key's type (write "
+            "[1.0,2.0])\n");
+}
+
 // Tests that a set whose echo cannot fit one datagram says it was written (it used to reply ERR after the
 // write), naming the size of the value's text instead of echoing it.
 TEST_F(ShellExecuteTest, SetTooLongToEchoSaysItWasWritten) {
