@@ -1,6 +1,8 @@
 #include "daemon/algorithm_selector.h"
 
 #include "algorithms/algorithm_factory.h"
+#include "daemon/key_value_text.h"
+#include "daemon/log.h"
 #include "kb/value_text.h"
 
 namespace flotilla::daemon {
@@ -53,6 +55,8 @@ void AlgorithmSelector::poll() {
     std::unique_ptr<algorithms::Algorithm> next;
     Status s = algorithms::make_algorithm(*name, args_from_kb(kb_, chosen.key + ".args."), next);
     if (s.ok()) {
+      log_info("algorithm: switched from " + std::string(current_->name()) + " to " + printable(*name) +
+               " (" + chosen.key + ")");
       current_ = std::move(next);
       kb_.set(active_, kb::Value(*name));
       kb_.set(error_, kb::Value(std::string()));
@@ -61,6 +65,9 @@ void AlgorithmSelector::poll() {
     }
     reason = s.message();
   }
+  // The fleet (or an operator) asked for something this agent cannot run: say so where people look.
+  log_warn("algorithm: switch refused, " + std::string(current_->name()) +
+           " keeps running: " + printable(reason));
   kb_.set(error_, kb::Value(reason));
   if (agent_new) report(chosen.version, false, reason);
 }

@@ -197,7 +197,10 @@ Status Daemon::switch_algorithm_request(const std::string& name,
   // Validate on the shell thread by building it, then hand it over through knowledge like any other request.
   algorithms::AlgorithmArgs checked(args.begin(), args.end());
   std::unique_ptr<algorithms::Algorithm> probe;
-  if (Status s = algorithms::make_algorithm(name, checked, probe); !s.ok()) return s;
+  if (Status s = algorithms::make_algorithm(name, checked, probe); !s.ok()) {
+    log_warn("algorithm: shell request refused, the running algorithm stays: " + printable(s.message()));
+    return s;
+  }
   const std::string key = "agent." + agent_id_ + ".algorithm";
   for (const kb::Record& old : kb_->records(key + ".args."))
     (void)kb_->set(old.key, kb::Value(std::string()));

@@ -12,6 +12,7 @@
 #include "daemon/config_help.h"
 #include "daemon/daemon.h"
 #include "daemon/key_value_text.h"
+#include "daemon/log.h"
 #include "daemon/startup_check.h"
 
 namespace {
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
   // Messages may quote what was read: printable() keeps each one line, without NUL, and of a sane length.
   auto print_errors = [](const std::vector<std::string>& lines) {
     for (const std::string& e : lines)
-      std::fprintf(stderr, "flotillad: %s\n", flotilla::daemon::printable(e).c_str());
+      flotilla::daemon::log_error_line("flotillad: " + flotilla::daemon::printable(e));
   };
   if (!errors.empty()) {
     print_errors(errors);
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<flotilla::daemon::Daemon> daemon;
   if (flotilla::Status s = flotilla::daemon::Daemon::create(config, config_path, sets, g_flags, daemon);
       !s.ok()) {
-    std::fprintf(stderr, "flotillad: %s\n", s.message().c_str());
+    flotilla::daemon::log_error_line("flotillad: " + s.message());
     return 1;  // the configuration was checked above: this is the machine (a port taken, a full disk)
   }
   return daemon->run();

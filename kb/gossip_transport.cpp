@@ -104,10 +104,8 @@ Status GossipTransport::create(KnowledgeBase& kb, const TransportConfig& config,
               "rejected_duplicate_id (logged once)");
   });
   if (!t->key_ && config.warn_unauthenticated) {
-    std::fprintf(stderr,
-                 "gossip: agent %s domain %s is UNAUTHENTICATED (no key_file): any host on the network can "
-                 "inject knowledge\n",
-                 config.agent_id.c_str(), config.domain.c_str());
+    t->warn("gossip: agent " + config.agent_id + " domain " + config.domain +
+            " is UNAUTHENTICATED (no key_file): any host on the network can inject knowledge");
   }
   out = std::move(t);
   return Status();

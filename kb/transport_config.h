@@ -66,8 +66,8 @@ struct TransportConfig {
   uint64_t fault_seed = 1;    ///< seed of the fault injection generator
   bool warn_unauthenticated =
       true;  ///< print the one-line warning when there is no key (off for SIL monitors)
-  /// Where the transport's warnings go (a duplicate agent id; called from the receiving thread, so it must be
-  /// thread-safe); empty = one line on stderr.
+  /// Where the transport's warnings go (UNAUTHENTICATED from create(); a duplicate agent id from the
+  /// receiving thread, so it must be thread-safe); empty = one line on stderr.
   std::function<void(const std::string& message)> log_warning;
   /// true: a receive thread applies datagrams as they arrive. false: no thread; the owner calls
   /// GossipTransport::receive_pending() (e.g. once per loop tick), which saves a thread wake-up per datagram.

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "kb/gossip_wire.h"
@@ -614,6 +615,40 @@ TEST(DaemonShell, SetRefusesKeysTheDaemonOwns) {
   }
   EXPECT_EQ(udp_request(n.shell_port, "set agent.boat1.note 1.5").value_or(""), "agent.boat1.note=1.5\n");
   EXPECT_EQ(udp_request(n.shell_port, "set agent.boat2.speed 1.5").value_or(""), "agent.boat2.speed=1.5\n");
+}
+
+// Tests that under journald (JOURNAL_STREAM names the daemon's stderr) every line carries its priority, the
+// transport's UNAUTHENTICATED warning comes through the logger at warning priority, and a switch the loop
+// refuses (a bad name written to agent.<id>.algorithm) is logged (issue 15, defect 21).
+TEST(DaemonLogging, JournalPrioritiesAndTheWarningsThatWereMissing) {
+  const std::string dir = make_temp_dir();
+  const std::string log_path = dir + "/boat1.log";
+  { std::ofstream create(log_path); }
+  struct stat st {};
+  ASSERT_EQ(::stat(log_path.c_str(), &st), 0);
+  const std::string stream = std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+  const Node n{"boat1", free_udp_port(), free_udp_port()};
+  Process p(daemon_args(n, {}), log_path, {"JOURNAL_STREAM=" + stream});
+  ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
+  ASSERT_EQ(udp_request(n.shell_port, "set agent.boat1.algorithm \"no-such-algorithm\"").value_or(""),
+            "agent.boat1.algorithm=\"no-such-algorithm\"\n");
+  std::string log;
+  for (int i = 0; i < 100 && log.find("switch refused") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    log = p.log();
+  }
+  EXPECT_NE(log.find("<4>flotillad[boat1] warn: gossip: agent boat1 domain flotilla is UNAUTHENTICATED"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(
+      log.find("<4>flotillad[boat1] warn: algorithm: switch refused, null keeps running: unknown algorithm "),
+      std::string::npos)
+      << log;
+  EXPECT_NE(log.find("<6>flotillad[boat1] info: "), std::string::npos) << log;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_TRUE(line.size() > 3 && line[0] == '<' && line[2] == '>') << "no priority: " << line;
+  }
 }
 
 }  // namespace
