@@ -94,7 +94,9 @@ constexpr std::array kKeys = {
     ConfigKey{"transport.resync_s", T::kDouble, "5", 0.1, 3600, "s", false, "",
               "anti-entropy period: re-send this agent's own globals"},
     ConfigKey{"transport.key_file", T::kString, "", 0, 0, "", false, "",
-              "32-byte fleet key (mode 0600): HMAC-SHA256 on gossip and modifying shell requests"},
+              "32-byte fleet key (mode 0600 or 0400, ours; flotillad --generate-key FILE makes one): "
+              "HMAC-SHA256 on "
+              "gossip and modifying shell requests"},
     ConfigKey{"transport.drop_rate", T::kDouble, "0", 0, 1, "", false, "",
               "fault injection: receive drop probability"},
     ConfigKey{"transport.duplicate_rate", T::kDouble, "0", 0, 1, "", false, "",

@@ -171,7 +171,7 @@ std::string flotctl_usage() {
       "(prompt 'flotilla> '; '!!' repeats the last one, 'history' lists them, 'quit' or EOF ends).\n"
       "  -H host          numeric IPv4 address of the shell (default 127.0.0.1)\n"
       "  -p port          UDP port of the shell (default 41000)\n"
-      "  --key FILE       sign every request with this key (32 raw bytes, mode 0600)\n"
+      "  --key FILE       sign every request with this key (32 raw bytes, mode 0600 or 0400)\n"
       "  --timeout-ms N   wait this long for each reply (default 1000)\n"
       "  -h, --help       print this and exit\n"
       "Exit: 0 reply, 1 ERR reply, 2 no answer or usage error. Commands:\n";

@@ -14,6 +14,7 @@
 #include "daemon/key_value_text.h"
 #include "daemon/log.h"
 #include "daemon/startup_check.h"
+#include "kb/key_file.h"
 
 namespace {
 
@@ -33,10 +34,14 @@ void print_usage(FILE* out) {
   std::fputs(
       "usage: flotillad [--config FILE] [--set key=value]...\n"
       "       flotillad --check-config FILE [--set key=value]...\n"
+      "       flotillad --generate-key FILE\n"
       "       flotillad --help | --help-config | --help-algorithms\n"
       "Runs one vehicle's MAPE-K loop. Later --set options override the file.\n"
+      "--generate-key writes a new random 32-byte fleet key (mode 0600) to FILE, which must not exist;\n"
+      "copy it to every vehicle and point transport.key_file at it.\n"
       "Signals: SIGTERM/SIGINT stop after the current tick (snapshot saved), SIGHUP re-reads the file.\n"
-      "Exit codes: 0 stopped cleanly, 1 runtime failure, 2 bad configuration or usage.\n",
+      "Exit codes: 0 stopped cleanly (or key written), 1 runtime failure (or key not written),\n"
+      "2 bad configuration or usage.\n",
       out);
 }
 
@@ -65,6 +70,14 @@ int main(int argc, char** argv) {
       for (const auto& e : flotilla::algorithms::algorithm_table()) {
         std::printf("%s: %s\n", std::string(e.name).c_str(), std::string(e.summary).c_str());
       }
+      return 0;
+    } else if (arg == "--generate-key") {
+      const std::string path = next("--generate-key");
+      if (flotilla::Status s = flotilla::kb::write_new_key_file(path); !s.ok()) {
+        std::fprintf(stderr, "flotillad: %s\n", s.message().c_str());
+        return 1;
+      }
+      std::printf("%s: new fleet key written (32 random bytes, mode 0600)\n", path.c_str());
       return 0;
     } else if (arg == "--config" || arg == "-c") {
       config_path = next("--config");

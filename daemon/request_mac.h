@@ -1,8 +1,8 @@
 // Authentication of shell requests that modify state: "mac <unix_ms> <hex hmac> <request>".
 //
-// The MAC is HMAC-SHA256, keyed with the fleet key (kb/key_file.h rules: 32 raw bytes, mode 0600), over the
-// text "<unix_ms> <request>". A verifier accepts a request when the MAC verifies (constant time), the
-// timestamp is within kMaxRequestSkewMs of its clock, and the same MAC was not among the last
+// The MAC is HMAC-SHA256, keyed with the fleet key (kb/key_file.h rules: 32 raw bytes, mode 0600 or 0400),
+// over the text "<unix_ms> <request>". A verifier accepts a request when the MAC verifies (constant time),
+// the timestamp is within kMaxRequestSkewMs of its clock, and the same MAC was not among the last
 // kReplayWindow accepted ones. Format: docs/SHELL.md, "Authentication".
 #pragma once
 

@@ -41,9 +41,10 @@ class GossipTransport {
 
   /// Opens the socket (exclusive in unicast; SO_REUSEADDR, multicast join, broadcast enable otherwise), loads
   /// the key (refuses a mode other
-  /// than 0600 or a length other than 32 with a clear message), loads and increments the boot epoch. Does not
-  /// start threads. Without a key it warns (config.log_warning, or stderr) that the transport is
-  /// unauthenticated. On error `out` is unchanged and the message names the field and the reason.
+  /// other than 0600/0400, another owner or a length other than 32 with a clear message), loads and
+  /// increments the boot epoch. Does not start threads. Without a key it warns (config.log_warning, or
+  /// stderr) that the transport is unauthenticated. On error `out` is unchanged and the message names the
+  /// field and the reason.
   [[nodiscard]] static Status create(KnowledgeBase& kb, const TransportConfig& config,
                                      std::unique_ptr<GossipTransport>& out);
   ~GossipTransport();  ///< stops the receive thread

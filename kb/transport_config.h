@@ -58,7 +58,7 @@ struct TransportConfig {
   /// A received record whose clock is more than this past our Lamport clock is refused (records_clock_ahead):
   /// one forged record must not push the clock to 2^64-1. 1..kLargestMaxClockAhead.
   uint64_t max_clock_ahead = kDefaultMaxClockAhead;
-  std::string key_file;       ///< 32 raw bytes, mode 0600; empty = unauthenticated
+  std::string key_file;       ///< 32 raw bytes, mode 0600/0400, ours; empty = unauthenticated
   std::string state_dir;      ///< where boot_epoch persists; empty = epoch from the realtime clock
   double drop_rate = 0;       ///< receive fault injection: probability a datagram is dropped, 0..1
   double duplicate_rate = 0;  ///< probability a datagram is handled twice, 0..1

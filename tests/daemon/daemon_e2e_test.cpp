@@ -651,5 +651,24 @@ TEST(DaemonLogging, JournalPrioritiesAndTheWarningsThatWereMissing) {
   }
 }
 
+// Tests that `flotillad --generate-key FILE` writes a key the daemon then accepts as transport.key_file, and
+// refuses (exit 1) to overwrite it (issue 15, defect 22).
+TEST(DaemonConfig, GenerateKeyWritesAKeyTheDaemonAccepts) {
+  const std::string dir = make_temp_dir();
+  const std::string key = dir + "/fleet.key";
+  {
+    Process gen({FLOTILLAD_PATH, "--generate-key", key}, dir + "/gen.log");
+    EXPECT_EQ(gen.wait(5000), 0) << gen.log();
+    EXPECT_NE(gen.log().find("new fleet key written"), std::string::npos) << gen.log();
+  }
+  { std::ofstream(dir + "/empty.conf") << "# nothing\n"; }
+  Process check({FLOTILLAD_PATH, "--check-config", dir + "/empty.conf", "--set", "transport.key_file=" + key},
+                dir + "/check.log");
+  EXPECT_EQ(check.wait(5000), 0) << check.log();
+  Process again({FLOTILLAD_PATH, "--generate-key", key}, dir + "/again.log");
+  EXPECT_EQ(again.wait(5000), 1) << again.log();
+  EXPECT_NE(again.log().find("never overwritten"), std::string::npos) << again.log();
+}
+
 }  // namespace
 }  // namespace flotilla::testing

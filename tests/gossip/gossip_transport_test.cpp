@@ -463,7 +463,7 @@ TEST(GossipTransportTest, RefusesAKeyFileWithTheWrongMode) {
   std::unique_ptr<GossipTransport> t;
   Status s = GossipTransport::create(kb, c, t);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("key_file " + key + ": mode 0644, must be 0600"), std::string::npos)
+  EXPECT_NE(s.message().find("key_file " + key + ": mode 0644, must be 0600 or 0400"), std::string::npos)
       << s.message();
   EXPECT_EQ(t, nullptr);
 }
