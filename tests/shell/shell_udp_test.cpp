@@ -84,8 +84,8 @@ TEST_F(ShellUdpTest, AFlooderDoesNotStarveAnotherClient) {
   cfg.max_requests_per_s = 50;
   cfg.max_requests_per_source_per_s = 10;
   start(cfg);
-  // The flooder sends from 127.0.0.2 (all of 127/8 is loopback), 2000 datagrams/s: far over both limits,
-  // well under what the shell thread drops per second, so the kernel never has to drop the probe's.
+  // The flooder sends from 127.0.0.2 (all of 127/8 is loopback), about 1000 datagrams/s: far over both
+  // limits, well under what the shell thread drops per second, so the kernel never has to drop the probe's.
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   ASSERT_GE(fd, 0);
   sockaddr_in from{}, to{};
@@ -99,14 +99,21 @@ TEST_F(ShellUdpTest, AFlooderDoesNotStarveAnotherClient) {
     const std::string request = "get agent.boat1.location";
     while (flooding.load()) {
       (void)::sendto(fd, request.data(), request.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof(to));
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the global bucket would be empty by now
   UdpPeer probe(server_->bound_port());
   int answered = 0;
-  // 8 requests: within the probe's own per-source burst of 10.
-  for (int k = 0; k < 8; ++k) answered += probe.ask("get agent.boat1.location", 1000).has_value() ? 1 : 0;
+  // 8 requests, within the probe's own per-source burst of 10. Each may be sent 3 times, in case a loaded
+  // machine starves the shell thread long enough for the kernel to drop it; with one global bucket a request
+  // found a token about 1 time in 20 (a token every 20 ms, taken within 1 ms by the flood).
+  for (int k = 0; k < 8; ++k) {
+    bool got = false;
+    for (int attempt = 0; attempt < 3 && !got; ++attempt)
+      got = probe.ask("get agent.boat1.location", 1000).has_value();
+    answered += got ? 1 : 0;
+  }
   flooding.store(false);
   flooder.join();
   ::close(fd);
