@@ -85,6 +85,8 @@ DatagramVerdict GossipReceiver::handle_datagram(std::span<const uint8_t> datagra
   const bool has_mac = (h.flags & kFlagAuthenticated) != 0;
   if (key_.has_value() != has_mac) return count(DatagramVerdict::kBadMac);
   if (key_.has_value() && !verify_mac(datagram, *key_)) return count(DatagramVerdict::kBadMac);
+  // No agent has id 0 (writer_id_for() never returns it): a datagram claiming it is not from a peer.
+  if (h.sender == 0) return count(DatagramVerdict::kMalformed);
   if (h.sender == self_) {
     // Our id, verified: our own datagram looped back, unless it comes from another boot epoch, which only
     // another process writing as us (two installs with one agent.id) or a replay of an earlier boot sends.

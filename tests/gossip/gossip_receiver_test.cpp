@@ -106,6 +106,16 @@ TEST_P(GossipReceiverTest, ReportsADuplicateAgentIdOnce) {
   EXPECT_FALSE(kb_.get("fleet.twin").has_value());
 }
 
+// Tests that a datagram whose sender id is 0 (no agent has it) is malformed: nothing applied, no replay
+// window created (issue 15, defect 17).
+TEST_P(GossipReceiverTest, RejectsSenderIdZero) {
+  EXPECT_EQ(receiver_.handle_datagram(datagram({Record{"fleet.zero", 1.0, {1, kPeer}}}, 1, 1, "flotilla", 0)),
+            DatagramVerdict::kMalformed);
+  EXPECT_EQ(c_.rejected_malformed.load(), 1u);
+  EXPECT_FALSE(kb_.get("fleet.zero").has_value());
+  EXPECT_EQ(receiver_.sender_count(), 0u);
+}
+
 // Tests that flipping any single bit of a keyed datagram is caught (counted, KB unchanged).
 TEST_P(GossipReceiverTest, FlippedBitIsRejected) {
   if (!keyed()) GTEST_SKIP() << "without a key a flipped value bit is undetectable by design";
