@@ -7,6 +7,7 @@ add_library(flotilla_campaign STATIC
   campaign_report.cpp
   campaign_rule.cpp
   campaign_runner.cpp
+  resume_check.cpp
   campaign_summary.cpp
   campaign_tracker.cpp
   chart_png.cpp

@@ -1,5 +1,7 @@
 #include "verify/campaign/campaign_runner.h"
 
+#include "verify/campaign/resume_check.h"
+
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -115,13 +117,15 @@ Status run_campaign(const CampaignConfig& config,
   const std::string csv_path = c.out_dir + "/trials.csv";
   TrialTable table;
   if (Status s = read_trials_csv(csv_path, table); !s.ok()) return s;
+  if (Status s = check_resumed_rows(csv_path, table, c.scenario, c.params.seed, c.env.proposal); !s.ok())
+    return s;
   Shared sh(c.rule);
   sh.tally.importance = c.rule.importance;
   for (TrialRecord& r : table.rows) {
     if (!c.shard.owns(r.trial))
       return Status::error(csv_path + ": trial " + std::to_string(r.trial) + " does not belong to shard " +
                            c.shard.text());
-    if (sh.tracker.add(tracker_key(c, r.trial), r.outcome, r.weight)) {  // a duplicate row keeps the first
+    if (sh.tracker.add(tracker_key(c, r.trial), r.outcome, r.weight)) {  // (no duplicates: checked above)
       tally_row(sh.tally, r.outcome, c.rule.errors_as_failures, r.weight);
       ++sh.rows;
     }

@@ -48,8 +48,9 @@ struct CampaignResult {
 };
 
 /// Runs (or resumes) the campaign. Fails, before running anything, if DIR cannot be created, campaign.json
-/// disagrees with `config.params`, or trials.csv is malformed (except a torn last line) or holds a trial
-/// index this shard does not own; fails later only if trials.csv cannot be appended to.
+/// disagrees with `config.params`, or trials.csv is malformed (except a torn last line), holds a trial
+/// index twice or one this shard does not own, or a row whose inputs are not what (seed, index) draws
+/// (check_resumed_rows(), FILE:LINE); fails later only if trials.csv cannot be appended to.
 [[nodiscard]] Status run_campaign(const CampaignConfig& config,
                                   const std::function<void(const CampaignProgress&)>& progress,
                                   CampaignResult& out);

@@ -217,6 +217,7 @@ Status read_trials_csv(const std::string& path, TrialTable& out) {
       if (const std::string* d = cell("digest")) r.digest = *d;
       r.error = *cell("error");
       out.rows.push_back(std::move(r));
+      out.lines.push_back(line_no);
     }
     pos = nl + 1;
     out.valid_bytes = pos;

@@ -58,6 +58,7 @@ std::string format_trial_row(const TrialRecord& r);
 struct TrialTable {
   std::vector<std::string> input_names;  ///< from the header
   std::vector<TrialRecord> rows;         ///< in file order
+  std::vector<uint64_t> lines;           ///< the line of each row in the file (1 is the header)
   uint64_t valid_bytes = 0;              ///< length of the file up to the end of the last complete line
   bool torn_tail = false;                ///< the file ended inside a line (ignored)
   bool current_format = true;            ///< the header has today's columns (older files are not resumed)
