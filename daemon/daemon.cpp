@@ -148,6 +148,7 @@ Status Daemon::init() {
   if (config_.text("transport.mode") != "none") {
     kb::TransportConfig tc;
     if (Status s = transport_config_from(config_, tc); !s.ok()) return s;
+    tc.log_warning = [](const std::string& m) { log_warn(m); };
     if (Status s = kb::GossipTransport::create(*kb_, tc, transport_); !s.ok())
       return Status::error("transport: " + s.message());
     if (lockstep_) {
@@ -168,6 +169,7 @@ Status Daemon::init() {
     sc.key_file = config_.text("transport.key_file");
     ShellHooks hooks;
     hooks.stats = [this] { return stats_text(); };
+    hooks.owned_key = [this](std::string_view key) { return owned_key_reason(key); };
     hooks.switch_algorithm = [this](const std::string& name,
                                     const std::vector<std::pair<std::string, std::string>>& a) {
       return switch_algorithm_request(name, a);
@@ -195,7 +197,10 @@ Status Daemon::switch_algorithm_request(const std::string& name,
   // Validate on the shell thread by building it, then hand it over through knowledge like any other request.
   algorithms::AlgorithmArgs checked(args.begin(), args.end());
   std::unique_ptr<algorithms::Algorithm> probe;
-  if (Status s = algorithms::make_algorithm(name, checked, probe); !s.ok()) return s;
+  if (Status s = algorithms::make_algorithm(name, checked, probe); !s.ok()) {
+    log_warn("algorithm: shell request refused, the running algorithm stays: " + printable(s.message()));
+    return s;
+  }
   const std::string key = "agent." + agent_id_ + ".algorithm";
   for (const kb::Record& old : kb_->records(key + ".args."))
     (void)kb_->set(old.key, kb::Value(std::string()));
@@ -358,6 +363,22 @@ void Daemon::reload() {
   log_info("SIGHUP: configuration reloaded");
 }
 
+std::string Daemon::owned_key_reason(std::string_view key) const {
+  // What the loop writes itself, every tick or on every switch: a shell write would be overwritten at once.
+  const std::string prefix = "agent." + agent_id_ + ".";
+  if (!key.starts_with(prefix)) return {};
+  const std::string_view rest = key.substr(prefix.size());
+  for (std::string_view owned : {"location", "heading", "speed", "battery", "status", "time", "truth"}) {
+    if (rest == owned) return "this daemon publishes it from the platform every tick; it cannot be set";
+  }
+  if (rest == "algorithm.active" || rest == "algorithm.error") {
+    return "this daemon writes it when it switches algorithm; set " + prefix +
+           "algorithm (or use algorithm "
+           "NAME) instead";
+  }
+  return {};
+}
+
 std::string Daemon::stats_text() const {
   const LoopStats s = timer_.stats();
   LoopFigures f;
@@ -382,21 +403,9 @@ std::string Daemon::stats_text() const {
     << "failsafe.comm_trips=" << f.comm_trips << "\n";
   if (transport_) {
     const kb::TransportCounters c = transport_->counters();
-    o << "transport.datagrams_in=" << c.datagrams_in << "\n"
-      << "transport.datagrams_out=" << c.datagrams_out << "\n"
-      << "transport.bytes_in=" << c.bytes_in << "\n"
-      << "transport.bytes_out=" << c.bytes_out << "\n"
-      << "transport.records_applied=" << c.records_applied << "\n"
-      << "transport.records_stale=" << c.records_stale << "\n"
-      << "transport.records_clock_ahead=" << c.records_clock_ahead << "\n"
-      << "transport.rejected_bad_length=" << c.rejected_bad_length << "\n"
-      << "transport.rejected_bad_magic=" << c.rejected_bad_magic << "\n"
-      << "transport.rejected_bad_version=" << c.rejected_bad_version << "\n"
-      << "transport.rejected_foreign_domain=" << c.rejected_foreign_domain << "\n"
-      << "transport.rejected_bad_mac=" << c.rejected_bad_mac << "\n"
-      << "transport.rejected_replay=" << c.rejected_replay << "\n"
-      << "transport.rejected_malformed=" << c.rejected_malformed << "\n"
-      << "transport.dropped_injected=" << c.dropped_injected << "\n";
+    for (const kb::TransportCounterField& counter : kb::kTransportCounterFields)
+      o << "transport." << counter.name << "=" << c.*counter.field << "\n";
+    o << "transport.kernel_drops=" << transport_->kernel_drops() << "\n";
   }
   return o.str();
 }

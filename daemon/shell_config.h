@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct ShellConfig {
   bool allow_set = false;               ///< whether `set` and `algorithm` are allowed at all
   std::string key_file;                 ///< request key (kb/key_file.h rules); empty = no MAC needed
   double max_requests_per_s = 500;      ///< token-bucket rate (burst: one second's worth); excess dropped
+  /// The same, for each source address (taken first, so a flooder's dropped datagrams cost the others
+  /// nothing); at most the global rate makes sense.
+  double max_requests_per_source_per_s = 100;
 };
 
 /// Named arguments of an algorithm switch, in request order ("k=v" -> {"k", "v"}).
@@ -33,6 +37,9 @@ struct ShellHooks {
   std::function<std::string()> stats;
   /// Switches this agent's algorithm to `name` with `args`; an error (kept algorithm) names the reason.
   std::function<Status(const std::string& name, const AlgorithmArgs& args)> switch_algorithm;
+  /// Why `set` may not write `key` (the daemon writes it itself, so a shell write would be overwritten at
+  /// once), or empty if it may. Empty function: every key may be written.
+  std::function<std::string(std::string_view key)> owned_key;
 };
 
 }  // namespace flotilla::daemon

@@ -41,9 +41,10 @@ class GossipTransport {
 
   /// Opens the socket (exclusive in unicast; SO_REUSEADDR, multicast join, broadcast enable otherwise), loads
   /// the key (refuses a mode other
-  /// than 0600 or a length other than 32 with a clear message), loads and increments the boot epoch. Does not
-  /// start threads. Without a key it prints one line to stderr saying the transport is unauthenticated.
-  /// On error `out` is unchanged and the message names the field and the reason.
+  /// other than 0600/0400, another owner or a length other than 32 with a clear message), loads and
+  /// increments the boot epoch. Does not start threads. Without a key it warns (config.log_warning, or
+  /// stderr) that the transport is unauthenticated. On error `out` is unchanged and the message names the
+  /// field and the reason.
   [[nodiscard]] static Status create(KnowledgeBase& kb, const TransportConfig& config,
                                      std::unique_ptr<GossipTransport>& out);
   ~GossipTransport();  ///< stops the receive thread
@@ -113,6 +114,7 @@ class GossipTransport {
   size_t drain(ReceiveBatch& batch, double now_s);              // reads the socket dry, batch by batch
   void admit(std::span<const uint8_t> datagram, double now_s);  // through fault injection to on_datagram
   void transmit(std::span<const Record> records, uint8_t flags);
+  void warn(const std::string& message) const;  // through config_.log_warning, or to stderr
 
   KnowledgeBase& kb_;
   const TransportConfig config_;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,7 +58,7 @@ struct TransportConfig {
   /// A received record whose clock is more than this past our Lamport clock is refused (records_clock_ahead):
   /// one forged record must not push the clock to 2^64-1. 1..kLargestMaxClockAhead.
   uint64_t max_clock_ahead = kDefaultMaxClockAhead;
-  std::string key_file;       ///< 32 raw bytes, mode 0600; empty = unauthenticated
+  std::string key_file;       ///< 32 raw bytes, mode 0600/0400, ours; empty = unauthenticated
   std::string state_dir;      ///< where boot_epoch persists; empty = epoch from the realtime clock
   double drop_rate = 0;       ///< receive fault injection: probability a datagram is dropped, 0..1
   double duplicate_rate = 0;  ///< probability a datagram is handled twice, 0..1
@@ -65,6 +66,9 @@ struct TransportConfig {
   uint64_t fault_seed = 1;    ///< seed of the fault injection generator
   bool warn_unauthenticated =
       true;  ///< print the one-line warning when there is no key (off for SIL monitors)
+  /// Where the transport's warnings go (UNAUTHENTICATED from create(); a duplicate agent id from the
+  /// receiving thread, so it must be thread-safe); empty = one line on stderr.
+  std::function<void(const std::string& message)> log_warning;
   /// true: a receive thread applies datagrams as they arrive. false: no thread; the owner calls
   /// GossipTransport::receive_pending() (e.g. once per loop tick), which saves a thread wake-up per datagram.
   bool receive_thread = true;

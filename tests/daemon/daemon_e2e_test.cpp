@@ -12,9 +12,11 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "kb/gossip_wire.h"
+#include "kb/transport_counters.h"
 #include "process.h"
 
 namespace flotilla::testing {
@@ -535,6 +537,137 @@ TEST(DaemonGossip, RecordWithAClockFarAheadIsRefusedAndCounted) {
   auto forged = udp_request(n.shell_port, "get fleet.forged");
   ASSERT_TRUE(forged.has_value());
   EXPECT_EQ(forged->find("fleet.forged=1"), std::string::npos) << *forged;
+}
+
+// Tests that two daemons started with the same agent.id (the shipped config sets boat1 everywhere) each
+// notice the other: one warning in the log, and transport.rejected_duplicate_id counts its datagrams in
+// `stats` (issue 15, defect 18).
+TEST(DaemonGossip, DuplicateAgentIdIsLoggedOnceAndCounted) {
+  const std::string dir = make_temp_dir();
+  const Node a{"boat1", free_udp_port(), free_udp_port()};
+  const Node b{"boat1", free_udp_port(), free_udp_port()};
+  Process pa(daemon_args(a, {b}), dir + "/a.log");
+  Process pb(daemon_args(b, {a}), dir + "/b.log");
+  ASSERT_TRUE(wait_ready(a.shell_port)) << pa.log();
+  ASSERT_TRUE(wait_ready(b.shell_port)) << pb.log();
+  const std::string warning = "two agents share one agent.id";
+  for (const auto& [node, process] : {std::pair{&a, &pa}, std::pair{&b, &pb}}) {
+    double counted = 0;
+    for (int i = 0; i < 100 && counted < 2; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      counted = stat_number(udp_request(node->shell_port, "stats", 500).value_or(""),
+                            "transport.rejected_duplicate_id");
+    }
+    EXPECT_GE(counted, 2.0) << process->log();
+    const std::string log = process->log();
+    const size_t first = log.find(warning);
+    ASSERT_NE(first, std::string::npos) << log;
+    EXPECT_EQ(log.find(warning, first + 1), std::string::npos) << "logged more than once:\n" << log;
+  }
+}
+
+std::string read_doc(const std::string& name) {
+  std::ifstream in(std::string(FLOTILLA_SOURCE_DIR) + "/docs/" + name);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Tests that `stats` shows every transport counter (ignored_own and records_too_large were missing) and that
+// every line it prints is documented: transport.* in docs/PROTOCOL.md, the others in docs/SHELL.md
+// (issue 15, defect 15).
+TEST(DaemonShell, StatsShowsEveryCounterAndEachIsDocumented) {
+  const std::string dir = make_temp_dir();
+  const Node n{"boat1", free_udp_port(), free_udp_port()};
+  Process p(daemon_args(n, {}), dir + "/boat1.log");
+  ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
+  const std::string stats = "\n" + udp_request(n.shell_port, "stats", 2000).value_or("");
+  for (const kb::TransportCounterField& f : kb::kTransportCounterFields)
+    EXPECT_NE(stats.find("\ntransport." + std::string(f.name) + "="), std::string::npos) << f.name << stats;
+
+  const std::string protocol = read_doc("PROTOCOL.md"), shell = read_doc("SHELL.md");
+  ASSERT_FALSE(protocol.empty());
+  ASSERT_FALSE(shell.empty());
+  size_t lines = 0;
+  for (size_t at = 1; at < stats.size();) {
+    const size_t eol = stats.find('\n', at);
+    const std::string key = stats.substr(at, stats.find('=', at) - at);
+    at = eol == std::string::npos ? stats.size() : eol + 1;
+    ++lines;
+    if (key.starts_with("transport.")) {
+      EXPECT_NE(protocol.find("`" + key.substr(10) + "`"), std::string::npos) << key << " not in PROTOCOL.md";
+    } else {
+      EXPECT_NE(shell.find("`" + key + "`"), std::string::npos) << key << " not in SHELL.md";
+    }
+  }
+  EXPECT_GT(lines, 40u) << stats;
+}
+
+// Tests that the daemon's shell refuses writes to what the daemon publishes itself (they used to reply
+// success and be overwritten at the next tick) and keeps other agent keys writable (issue 15, defect 13).
+TEST(DaemonShell, SetRefusesKeysTheDaemonOwns) {
+  const std::string dir = make_temp_dir();
+  const Node n{"boat1", free_udp_port(), free_udp_port()};
+  Process p(daemon_args(n, {}), dir + "/boat1.log");
+  ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
+  for (const std::string key :
+       {"agent.boat1.speed", "agent.boat1.location", "agent.boat1.algorithm.active"}) {
+    const std::string reply = udp_request(n.shell_port, "set " + key + " 1.5").value_or("");
+    EXPECT_TRUE(reply.starts_with("ERR key \"" + key + "\": this daemon ")) << reply;
+  }
+  EXPECT_EQ(udp_request(n.shell_port, "set agent.boat1.note 1.5").value_or(""), "agent.boat1.note=1.5\n");
+  EXPECT_EQ(udp_request(n.shell_port, "set agent.boat2.speed 1.5").value_or(""), "agent.boat2.speed=1.5\n");
+}
+
+// Tests that under journald (JOURNAL_STREAM names the daemon's stderr) every line carries its priority, the
+// transport's UNAUTHENTICATED warning comes through the logger at warning priority, and a switch the loop
+// refuses (a bad name written to agent.<id>.algorithm) is logged (issue 15, defect 21).
+TEST(DaemonLogging, JournalPrioritiesAndTheWarningsThatWereMissing) {
+  const std::string dir = make_temp_dir();
+  const std::string log_path = dir + "/boat1.log";
+  { std::ofstream create(log_path); }
+  struct stat st {};
+  ASSERT_EQ(::stat(log_path.c_str(), &st), 0);
+  const std::string stream = std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+  const Node n{"boat1", free_udp_port(), free_udp_port()};
+  Process p(daemon_args(n, {}), log_path, {"JOURNAL_STREAM=" + stream});
+  ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
+  ASSERT_EQ(udp_request(n.shell_port, "set agent.boat1.algorithm \"no-such-algorithm\"").value_or(""),
+            "agent.boat1.algorithm=\"no-such-algorithm\"\n");
+  std::string log;
+  for (int i = 0; i < 100 && log.find("switch refused") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    log = p.log();
+  }
+  EXPECT_NE(log.find("<4>flotillad[boat1] warn: gossip: agent boat1 domain flotilla is UNAUTHENTICATED"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(
+      log.find("<4>flotillad[boat1] warn: algorithm: switch refused, null keeps running: unknown algorithm "),
+      std::string::npos)
+      << log;
+  EXPECT_NE(log.find("<6>flotillad[boat1] info: "), std::string::npos) << log;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_TRUE(line.size() > 3 && line[0] == '<' && line[2] == '>') << "no priority: " << line;
+  }
+}
+
+// Tests that `flotillad --generate-key FILE` writes a key the daemon then accepts as transport.key_file, and
+// refuses (exit 1) to overwrite it (issue 15, defect 22).
+TEST(DaemonConfig, GenerateKeyWritesAKeyTheDaemonAccepts) {
+  const std::string dir = make_temp_dir();
+  const std::string key = dir + "/fleet.key";
+  {
+    Process gen({FLOTILLAD_PATH, "--generate-key", key}, dir + "/gen.log");
+    EXPECT_EQ(gen.wait(5000), 0) << gen.log();
+    EXPECT_NE(gen.log().find("new fleet key written"), std::string::npos) << gen.log();
+  }
+  { std::ofstream(dir + "/empty.conf") << "# nothing\n"; }
+  Process check({FLOTILLAD_PATH, "--check-config", dir + "/empty.conf", "--set", "transport.key_file=" + key},
+                dir + "/check.log");
+  EXPECT_EQ(check.wait(5000), 0) << check.log();
+  Process again({FLOTILLAD_PATH, "--generate-key", key}, dir + "/again.log");
+  EXPECT_EQ(again.wait(5000), 1) << again.log();
+  EXPECT_NE(again.log().find("never overwritten"), std::string::npos) << again.log();
 }
 
 }  // namespace

@@ -224,6 +224,7 @@ Status read_trials_csv(const std::string& path, TrialTable& out) {
       if (const std::string* c = cell("collision_pairs")) r.collision_pairs = *c;
       r.error = *cell("error");
       out.rows.push_back(std::move(r));
+      out.lines.push_back(line_no);
     }
     pos = nl + 1;
     out.valid_bytes = pos;
