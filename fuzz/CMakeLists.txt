@@ -31,6 +31,7 @@ target_link_libraries(fuzz_config_value PRIVATE flotilla_daemon flotilla_hal_cor
 # Verification inputs (verify/). The fuzz preset builds no host tools (they need OpenCV), so the parsers'
 # own sources, which do not, are compiled in directly.
 flotilla_add_fuzzer(fuzz_scenario fuzz_scenario.cpp ${PROJECT_SOURCE_DIR}/verify/sil/scenario.cpp
+  ${PROJECT_SOURCE_DIR}/verify/sil/derived_inputs.cpp
   ${PROJECT_SOURCE_DIR}/verify/stats/input_spec.cpp ${PROJECT_SOURCE_DIR}/verify/stats/counter_rng.cpp)
 target_link_libraries(fuzz_scenario PRIVATE flotilla_daemon flotilla_warnings)
 
