@@ -61,15 +61,13 @@ std::optional<algorithms::MissionOutcome> score_mission(
     const std::map<std::string, std::string>& roles,
     const std::map<std::string, std::vector<TruthSample>>& truth,
     const algorithms::MissionOutcomeParams& params, double duration_s) {
-  std::string vip, photographer;
+  const std::vector<std::string> order = scoring_order(roles);
+  if (order.empty()) return std::nullopt;
+  const std::string& photographer = order[0];
+  const std::string& vip = order[1];
   std::vector<std::string> protectors, others;
-  for (const auto& [id, role] : roles) {
-    if (role == "vip") vip = id;
-    if (role == "photographer") photographer = id;
-    if (role == "protector") protectors.push_back(id);
-    if (role == "other") others.push_back(id);
-  }
-  if (vip.empty() || photographer.empty()) return std::nullopt;
+  for (size_t i = 2; i < order.size(); ++i)
+    (roles.at(order[i]) == "protector" ? protectors : others).push_back(order[i]);
   std::map<std::string, std::vector<TruthSample>> tracks;
   for (const auto& [id, samples] : truth) tracks[id] = time_ordered(samples);
   if (tracks[photographer].size() < 2 || tracks[vip].empty()) return std::nullopt;
