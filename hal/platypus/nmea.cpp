@@ -52,6 +52,18 @@ bool to_int(std::string_view s, int& out) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+// A latitude must say N or S and a longitude E or W: "14000,W" in a latitude's place is not 140 degrees of
+// latitude, whatever parse_nmea_coordinate would make of it on its own.
+Result<double> parse_axis(std::string_view value, std::string_view hemisphere, bool latitude) {
+  const bool north_south = hemisphere == "N" || hemisphere == "S";
+  const bool east_west = hemisphere == "E" || hemisphere == "W";
+  if (latitude && east_west)
+    return Result<double>::failure("hemisphere '" + std::string(hemisphere) + "' is not N or S");
+  if (!latitude && north_south)
+    return Result<double>::failure("hemisphere '" + std::string(hemisphere) + "' is not E or W");
+  return parse_nmea_coordinate(value, hemisphere);
+}
+
 std::string bad_field(std::string_view type, const char* field, std::string_view value) {
   return std::string(type) + " " + field + " '" + std::string(value) + "' malformed";
 }
@@ -124,9 +136,9 @@ Result<RmcSentence> parse_rmc(std::string_view sentence) {
   if (f[2] != "A" && f[2] != "V") return R::failure(bad_field("RMC", "status", f[2]));
   rmc.valid = f[2] == "A";
   if (!rmc.valid) return R(std::move(rmc));  // a void fix may have empty fields
-  auto lat = parse_nmea_coordinate(f[3], f[4]);
+  auto lat = parse_axis(f[3], f[4], true);
   if (!lat.ok()) return R::failure("RMC latitude: " + lat.error());
-  auto lon = parse_nmea_coordinate(f[5], f[6]);
+  auto lon = parse_axis(f[5], f[6], false);
   if (!lon.ok()) return R::failure("RMC longitude: " + lon.error());
   rmc.latitude_deg = lat.value();
   rmc.longitude_deg = lon.value();
@@ -156,9 +168,9 @@ Result<GgaSentence> parse_gga(std::string_view sentence) {
     return R::failure(bad_field("GGA", "fix quality", f[6]));
   }
   if (gga.fix_quality == 0) return R(std::move(gga));  // no fix: position fields may be empty
-  auto lat = parse_nmea_coordinate(f[2], f[3]);
+  auto lat = parse_axis(f[2], f[3], true);
   if (!lat.ok()) return R::failure("GGA latitude: " + lat.error());
-  auto lon = parse_nmea_coordinate(f[4], f[5]);
+  auto lon = parse_axis(f[4], f[5], false);
   if (!lon.ok()) return R::failure("GGA longitude: " + lon.error());
   gga.latitude_deg = lat.value();
   gga.longitude_deg = lon.value();

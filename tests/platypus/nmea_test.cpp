@@ -128,5 +128,16 @@ TEST(Nmea, RejectsNonFiniteAndNegativeFields) {
   }
 }
 
+// Tests that a latitude must carry N or S and a longitude E or W (fuzz_nmea, CI: "$GeRMC,,A,14000,W,07000,W"
+// was a valid fix at latitude -140 degrees).
+TEST(Nmea, RefusesAHemisphereOnTheWrongAxis) {
+  EXPECT_EQ(parse_rmc(with_checksum("$GPRMC,,A,14000,W,07000,W,00,,")).error(),
+            "RMC latitude: hemisphere 'W' is not N or S");
+  EXPECT_EQ(parse_rmc(with_checksum("$GPRMC,,A,4807.038,N,4807.038,N,00,,")).error(),
+            "RMC longitude: hemisphere 'N' is not E or W");
+  EXPECT_EQ(parse_gga(with_checksum("$GPGGA,1,01131.000,E,01131.000,E,1,08,0.9,5,M,4,M,,")).error(),
+            "GGA latitude: hemisphere 'E' is not N or S");
+}
+
 }  // namespace
 }  // namespace flotilla::hal::platypus
