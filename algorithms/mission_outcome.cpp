@@ -37,6 +37,15 @@ MissionOutcomeAccumulator::MissionOutcomeAccumulator(const MissionOutcomeParams&
   outcome_.max_los_clearance_m = -std::numeric_limits<double>::infinity();
 }
 
+const char* failure_kind(const MissionOutcome& outcome) {
+  if (!outcome.failed || !outcome.first_failure_s) return "";
+  const double t = *outcome.first_failure_s;
+  const bool picture = outcome.first_exposure_failure_s == t;
+  const bool collision = outcome.collision_failed && outcome.first_collision_s == t;
+  if (picture && collision) return "picture+collision";
+  return collision ? "collision" : "picture";
+}
+
 GeometryResult<MissionOutcomeAccumulator> MissionOutcomeAccumulator::create(
     const MissionOutcomeParams& params) {
   using Result = GeometryResult<MissionOutcomeAccumulator>;
@@ -80,6 +89,7 @@ void MissionOutcomeAccumulator::record_collisions(double t_s, const std::vector<
         if (params_.collisions_fail) {
           take_earliest(outcome_.first_failure_s, t_s);
           outcome_.failed = true;
+          outcome_.collision_failed = true;
         }
       }
       colliding_[pair] = colliding;

@@ -49,6 +49,7 @@ struct MissionOutcome {
   std::optional<double> first_failure_s;  ///< earliest of the two times below (collisions only if scored)
   std::optional<double> first_exposure_failure_s;  ///< when the first exposure run reached exposure_s
   std::optional<double> first_collision_s;         ///< first tick with two vehicles too close
+  bool collision_failed = false;                   ///< a collision failed the mission (collisions scored)
   std::size_t ticks = 0;                           ///< ticks accepted
   double total_time_s = 0.0;                       ///< last tick time minus first tick time
   double exposed_time_s = 0.0;                     ///< time spent exposed
@@ -65,6 +66,10 @@ struct MissionOutcome {
   /// with that margin); -infinity if never in range, +infinity if in range with no protectors.
   double max_los_clearance_m = 0.0;
 };
+
+/// What failed first, at first_failure_s: "picture", "collision" or "picture+collision" (the same tick);
+/// "" when the mission did not fail.
+const char* failure_kind(const MissionOutcome& outcome);
 
 /// Accumulates ticks and computes the MissionOutcome incrementally (O(vehicles^2) per tick).
 class MissionOutcomeAccumulator {

@@ -147,6 +147,30 @@ TEST(MissionOutcome, UnscoredCollisionsAreCountedButDoNotFail) {
   EXPECT_EQ(out.collided_pairs[0], std::make_pair(std::size_t{1}, std::size_t{2}));
 }
 
+// Tests failure_kind(): what failed first, picture or collision, and that an unscored collision is no kind.
+TEST(MissionOutcome, FailureKindNamesWhatFailedFirst) {
+  for (const bool scored : {true, false}) {
+    MissionOutcomeParams params;
+    params.collisions_fail = scored;
+    MissionOutcomeAccumulator acc = make_accumulator(params);
+    for (int k = 0; k <= 60; ++k) {
+      // Touching the VIP at tick 20, then off the line of sight from tick 30: a picture at 5.0 s.
+      const Eigen::Vector2d p = k == 20   ? Eigen::Vector2d(9.5, 0.0)
+                                : k >= 30 ? Eigen::Vector2d(5, 5)
+                                          : kBlocking;
+      const std::vector<Eigen::Vector2d> protectors = {p};
+      ASSERT_TRUE(acc.add_tick(k / 10.0, kPhotographer, kVip, protectors).ok());
+    }
+    EXPECT_STREQ(failure_kind(acc.outcome()), scored ? "collision" : "picture");
+    EXPECT_DOUBLE_EQ(*acc.outcome().first_failure_s, scored ? 2.0 : 5.0);
+  }
+  MissionOutcomeAccumulator calm = make_accumulator();
+  const std::vector<Eigen::Vector2d> blocking = {kBlocking};
+  ASSERT_TRUE(calm.add_tick(0.0, kPhotographer, kVip, blocking).ok());
+  ASSERT_TRUE(calm.add_tick(0.1, kPhotographer, kVip, blocking).ok());
+  EXPECT_STREQ(failure_kind(calm.outcome()), "");
+}
+
 // Tests that another (non-formation) vehicle can collide, but does not block the line of sight.
 TEST(MissionOutcome, OtherVehiclesCollideButDoNotBlock) {
   MissionOutcomeAccumulator acc = make_accumulator();

@@ -273,7 +273,15 @@ TEST(CampaignE2e, TrialsRepeatBitForBitAcrossJobsAndLoad) {
   size_t failures = 0;
   for (const auto& [trial, row] : a) {
     EXPECT_EQ(b.at(trial), row) << "trial " << trial;
-    failures += row.find(",failure,") != std::string::npos ? 1 : 0;
+    const bool failed = row.find(",failure,") != std::string::npos;
+    failures += failed ? 1 : 0;
+    // A failing row says what failed (the failure column): a picture or a collision.
+    if (failed) {
+      EXPECT_TRUE(row.find(",picture,") != std::string::npos ||
+                  row.find(",collision,") != std::string::npos ||
+                  row.find(",picture+collision,") != std::string::npos)
+          << row;
+    }
   }
   EXPECT_GT(failures, 0u) << "the comparison should cover failing trials too";
 }

@@ -33,7 +33,11 @@ TrialRecord row(uint64_t trial, TrialOutcome outcome, double x = 1.5) {
   r.seed = 7;
   r.inputs = {{"x", std::to_string(x)}, {"mode", "a"}};
   r.outcome = outcome;
-  if (outcome == TrialOutcome::kFailure) r.first_failure_s = 12.5;
+  if (outcome == TrialOutcome::kFailure) {
+    r.first_failure_s = 12.5;
+    r.failure = "collision";
+    r.collision_pairs = "vip+p1";
+  }
   r.exposed_s = 3;
   r.covered_fraction = 0.9;
   r.max_los_clearance_m = -std::numeric_limits<double>::infinity();
@@ -62,6 +66,8 @@ TEST(TrialRecord, RoundTripsThroughCsv) {
   for (size_t i = 0; i < 2; ++i) EXPECT_EQ(format_trial_row(t.rows[i]), format_trial_row(rows[i]));
   EXPECT_FALSE(t.rows[0].first_failure_s.has_value());
   EXPECT_EQ(*t.rows[1].first_failure_s, 12.5);
+  EXPECT_EQ(t.rows[1].failure, "collision");
+  EXPECT_EQ(t.rows[0].failure, "");
   EXPECT_TRUE(std::isinf(t.rows[1].max_los_clearance_m));
 }
 
@@ -95,6 +101,19 @@ TEST(TrialRecord, MalformedLineNamesFileLineAndColumn) {
   Status s = read_trials_csv(path, t);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("trials.csv:2: outcome: \"maybe\""), std::string::npos) << s.message();
+}
+
+// Tests that the failure cell holds one of its documented values, or nothing (a success).
+TEST(TrialRecord, FailureCellIsPictureOrCollision) {
+  const std::string dir = temp_dir("failure_cell"), path = dir + "/trials.csv";
+  ASSERT_TRUE(write_trials_csv(path, {"x", "mode"}, {row(0, TrialOutcome::kFailure)}).ok());
+  std::string text = slurp(path);
+  text.replace(text.find(",collision,"), 11, ",crash,");
+  std::ofstream(path) << text;
+  TrialTable t;
+  Status s = read_trials_csv(path, t);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("trials.csv:2: failure: \"crash\""), std::string::npos) << s.message();
 }
 
 // Tests that the trial and seed cells must be plain decimal digits within uint64 and that number cells are

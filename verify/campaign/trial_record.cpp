@@ -19,21 +19,16 @@ namespace {
 
 const std::vector<std::string> kLeading = {"trial", "seed"};
 // The columns after the inputs, in the order written today.
-const std::vector<std::string> kTrailing = {"outcome",
-                                            "first_failure_s",
-                                            "exposed_s",
-                                            "covered_fraction",
-                                            "max_los_clearance_m",
-                                            "min_separation_m",
-                                            "longest_exposure_s",
-                                            "collisions",
-                                            "collision_pairs",
-                                            "weight",
-                                            "digest",
-                                            "wall_s",
-                                            "error"};
+const std::vector<std::string> kTrailing = {"outcome",          "first_failure_s",
+                                            "failure",          "exposed_s",
+                                            "covered_fraction", "max_los_clearance_m",
+                                            "min_separation_m", "longest_exposure_s",
+                                            "collisions",       "collision_pairs",
+                                            "weight",           "digest",
+                                            "wall_s",           "error"};
 // Columns that files written by older versions lack (read with their defaults; such files are not resumed).
-const std::vector<std::string> kOptional = {"longest_exposure_s", "collision_pairs", "weight", "digest"};
+const std::vector<std::string> kOptional = {"failure", "longest_exposure_s", "collision_pairs", "weight",
+                                            "digest"};
 
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
@@ -128,7 +123,7 @@ std::string format_trial_row(const TrialRecord& r) {
   std::string o = std::to_string(r.trial) + "," + std::to_string(r.seed) + ",";
   for (const auto& [name, value] : r.inputs) o += clean(value) + ",";
   o += std::string(to_string(r.outcome)) + ",";
-  o += (r.first_failure_s ? num(*r.first_failure_s) : "") + ",";
+  o += (r.first_failure_s ? num(*r.first_failure_s) : "") + "," + clean(r.failure) + ",";
   o += num(r.exposed_s) + "," + num(r.covered_fraction) + "," + num(r.max_los_clearance_m) + "," +
        num(r.min_separation_m) + "," + num(r.longest_exposure_s) + "," + std::to_string(r.collisions) + "," +
        clean(r.collision_pairs) + "," + weight_text(r.weight) + "," + clean(r.digest) + "," + num(r.wall_s) +
@@ -222,6 +217,11 @@ Status read_trials_csv(const std::string& path, TrialTable& out) {
       if (!parse_u64(*cell("collisions"), r.collisions)) return bad("collisions", *cell("collisions"));
       if (const std::string* d = cell("digest")) r.digest = *d;
       if (const std::string* c = cell("collision_pairs")) r.collision_pairs = *c;
+      if (const std::string* kind = cell("failure")) {
+        if (!kind->empty() && *kind != "picture" && *kind != "collision" && *kind != "picture+collision")
+          return bad("failure", *kind);
+        r.failure = *kind;
+      }
       r.error = *cell("error");
       out.rows.push_back(std::move(r));
       out.lines.push_back(line_no);

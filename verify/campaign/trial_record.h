@@ -24,14 +24,15 @@ enum class TrialOutcome {
 const char* to_string(TrialOutcome outcome);
 
 /// One trial. Columns of trials.csv: trial, seed, every input by name, outcome, first_failure_s (empty when
-/// none), exposed_s, covered_fraction, max_los_clearance_m, min_separation_m, longest_exposure_s, collisions,
-/// collision_pairs, weight, digest, wall_s, error.
+/// none), failure, exposed_s, covered_fraction, max_los_clearance_m, min_separation_m, longest_exposure_s,
+/// collisions, collision_pairs, weight, digest, wall_s, error.
 struct TrialRecord {
   uint64_t trial = 0;                                       ///< trial index
   uint64_t seed = 0;                                        ///< campaign seed
   std::vector<std::pair<std::string, std::string>> inputs;  ///< name -> value text, scenario order
   TrialOutcome outcome = TrialOutcome::kError;
   std::optional<double> first_failure_s;  ///< simulated time of the first failure
+  std::string failure;                    ///< what failed then: picture|collision|picture+collision, or ""
   double exposed_s = 0;                   ///< simulated seconds the VIP was exposed
   double covered_fraction = 0;            ///< 1 - exposed / total
   double max_los_clearance_m = 0;         ///< best line-of-sight margin of the photographer (> 0: exposed)

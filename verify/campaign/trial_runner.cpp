@@ -28,6 +28,7 @@ void fill_trial_outcome(const MissionResult& result, TrialRecord& r) {
   const algorithms::MissionOutcome& m = *result.outcome;
   r.outcome = m.failed ? TrialOutcome::kFailure : TrialOutcome::kSuccess;
   r.first_failure_s = m.first_failure_s;
+  r.failure = algorithms::failure_kind(m);
   r.exposed_s = m.exposed_time_s;
   r.covered_fraction = m.covered_fraction;
   r.max_los_clearance_m = m.max_los_clearance_m;

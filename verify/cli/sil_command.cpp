@@ -7,9 +7,11 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "verify/sil/fleet_launcher.h"
+#include "verify/sil/mission_scoring.h"
 #include "verify/sil/recording.h"
 #include "verify/sil/scenario.h"
 #include "verify/sil/trajectory_plot.h"
@@ -36,6 +38,26 @@ std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), f, v);
   return buf;
+}
+
+// What failed, when and between whom, e.g. "failure=collision at_s=7.7 vehicles=vip+p3 (pairs that came
+// within the collision distance: vip+p3 vip+p2)" or "failure=picture at_s=41.3 (2.0 s exposed in a row)".
+std::string failure_line(const algorithms::MissionOutcome& m, const MissionResult& r) {
+  std::map<std::string, std::string> roles;
+  for (const VehicleResult& v : r.vehicles) roles[v.id] = v.role;
+  const std::string kind = algorithms::failure_kind(m);
+  const std::string pairs = collided_pair_names(roles, m);
+  std::string line = "failure=" + kind + " at_s=" + fmt("%.1f", m.first_failure_s.value_or(0));
+  if (kind != "picture") {
+    // collided_pairs is in order of first contact: the first pair is the one that failed the mission.
+    line += " vehicles=" + pairs.substr(0, pairs.find(' '));
+    if (m.collided_pairs.size() > 1)
+      line += " (pairs that came within the collision distance: " + pairs + ")";
+  } else {
+    line += " (" + fmt("%.1f", m.longest_exposure_s) + " s exposed in a row at most)";
+    if (!pairs.empty()) line += " unscored collisions: " + pairs;
+  }
+  return line;
 }
 
 std::string summary_text(const Scenario& s, const TrialInputs& inputs, const MissionResult& r) {
@@ -67,6 +89,7 @@ std::string summary_text(const Scenario& s, const TrialInputs& inputs, const Mis
       << " first_failure_s=" << (m.first_failure_s ? fmt("%.1f", *m.first_failure_s) : std::string("none"))
       << " min_separation_m=" << fmt("%.2f", m.min_separation_m) << " collisions=" << m.collision_count
       << "\n";
+    if (m.failed) o << failure_line(m, r) << "\n";
   } else if (!r.ok) {
     o << "outcome=error\n";  // cut short: neither a success nor a failure (the reason is on status=)
   }
