@@ -366,5 +366,19 @@ TEST(CampaignE2e, BadFlagsNameTheFlag) {
   EXPECT_NE(log.find("no campaign.json"), std::string::npos) << log;
 }
 
+// Tests the command-line conventions: --opt=value as well as --opt value, a mistyped flag named as unknown
+// (not as an option that "needs a value"), and --version.
+TEST(CampaignE2e, LongOptionsTakeEitherSpelling) {
+  const std::string dir = temp_dir("equals");
+  std::string log;
+  ASSERT_EQ(run({"verify", kScenario, "--out=" + dir, "--trials=2", "--jobs=2", "--seed=3"}, &log), 0) << log;
+  EXPECT_EQ(results(dir).size(), 2u);
+  EXPECT_EQ(run({"verify", kScenario, "--out", temp_dir("typo"), "--keep-trial"}, &log), 2);
+  EXPECT_NE(log.find("unknown option '--keep-trial'"), std::string::npos) << log;
+  EXPECT_EQ(log.find("needs a value"), std::string::npos) << log;
+  EXPECT_EQ(run({"--version"}, &log), 0);
+  EXPECT_EQ(log.rfind("flotilla ", 0), 0u) << log;
+}
+
 }  // namespace
 }  // namespace flotilla::verify

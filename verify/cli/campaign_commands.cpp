@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <sstream>
 
 #include "verify/campaign/attribution.h"
@@ -179,6 +181,14 @@ int choose_proposal(CampaignConfig& config, uint64_t seed, const std::string& ou
   return ce_only ? 0 : -1;
 }
 
+// The options of `flotilla verify` that take a value; anything else starting with '-' is unknown (so that a
+// mistyped flag at the end is named as such, not as an option that "needs a value").
+const std::set<std::string, std::less<>> kVerifyValued = {
+    "--out",           "--set",    "--flotillad",  "--method",      "--proposal", "--ce-samples",
+    "--ce-iterations", "--ce-rho", "--shard",      "--jobs",        "--seed",     "--min-failures",
+    "--max-trials",    "--trials", "--confidence", "--rel-error",   "--epsilon",  "--delta",
+    "--sprt",          "--alpha",  "--beta",       "--indifference"};
+
 }  // namespace
 
 int run_verify_command(const std::vector<std::string>& args) {
@@ -220,6 +230,9 @@ int run_verify_command(const std::vector<std::string>& args) {
         return 2;
       }
       scenario_path = a;
+    } else if (!kVerifyValued.contains(a)) {
+      std::fprintf(stderr, "flotilla verify: unknown option '%s'\n%s", a.c_str(), kVerifyUsage);
+      return 2;
     } else if (!value()) {
       return 2;
     } else if (a == "--out") {

@@ -39,8 +39,28 @@ constexpr std::array kCommands = {
             &run_video},
 };
 
+// getopt_long's second spelling: "--name=value" is "--name" "value" for every command. Only words that start
+// with "--" are split, so values such as `--set key=value` are left alone.
+std::vector<std::string> split_long_options(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    const size_t eq = a.find('=');
+    if (a.starts_with("--") && eq != std::string::npos && eq > 2) {
+      out.push_back(a.substr(0, eq));
+      out.push_back(a.substr(eq + 1));
+    } else {
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
 void usage(FILE* out) {
-  std::fputs("usage: flotilla COMMAND [ARGS...]   (flotilla COMMAND --help for details)\n\ncommands:\n", out);
+  std::fputs(
+      "usage: flotilla COMMAND [ARGS...]   (flotilla COMMAND --help for details; --opt=value or --opt "
+      "value)\n"
+      "       flotilla --version\n\ncommands:\n",
+      out);
   for (const Command& c : kCommands) {
     std::fprintf(out, "  %-10s %s\n", std::string(c.name).c_str(), std::string(c.summary).c_str());
   }
@@ -58,7 +78,11 @@ int main(int argc, char** argv) {
     usage(stdout);
     return 0;
   }
-  std::vector<std::string> args(argv + 2, argv + argc);
+  if (name == "--version" || name == "-V") {
+    std::printf("flotilla %s\n", FLOTILLA_VERSION);
+    return 0;
+  }
+  const std::vector<std::string> args = split_long_options({argv + 2, argv + argc});
   for (const Command& c : kCommands) {
     if (c.name == name) return c.run(args);
   }
