@@ -210,7 +210,7 @@ Status Daemon::switch_algorithm_request(const std::string& name,
   if (Status s = kb_->set(key, kb::Value(name)); !s.ok()) return s;
   // Reply only once the loop has acted on it: the switch took effect, or the reason it did not.
   const std::optional<kb::Record> request = kb_->get_record(key);
-  if (!request) return Status::error("algorithm: the request vanished");  // keys are never removed
+  if (!request) return Status::error("algorithm: the request was deleted before the loop acted");
   const auto outcome = selector_->await(request->version, std::chrono::milliseconds(kAlgorithmSwitchWaitMs));
   if (!outcome) {
     return Status::error("algorithm: requested, but the loop did not take it up within " +
@@ -369,7 +369,8 @@ std::string Daemon::owned_key_reason(std::string_view key) const {
   if (!key.starts_with(prefix)) return {};
   const std::string_view rest = key.substr(prefix.size());
   for (std::string_view owned : {"location", "heading", "speed", "battery", "status", "time", "truth"}) {
-    if (rest == owned) return "this daemon publishes it from the platform every tick; it cannot be set";
+    if (rest == owned)
+      return "this daemon publishes it from the platform every tick; the shell may not write it";
   }
   if (rest == "algorithm.active" || rest == "algorithm.error") {
     return "this daemon writes it when it switches algorithm; set " + prefix +

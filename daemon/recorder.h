@@ -25,7 +25,8 @@ class Recorder {
   /// (true_* empty when the platform has no truth). Loop thread only.
   void pose(double t_s, const std::optional<hal::Pose>& truth, const hal::Pose& estimate);
 
-  /// One row of deltas.csv: t_s,direction(sent|applied|stale),key,clock,writer,value. Any thread.
+  /// One row of deltas.csv: t_s,direction(sent|applied|stale),key,clock,writer,value (`<deleted>` for a
+  /// tombstone). Any thread.
   void delta(double t_s, kb::GossipTransport::RecordEvent event, const kb::Record& record);
 
   /// Flushes both files.

@@ -104,15 +104,22 @@ std::string handle_list(ShellContext& ctx, std::string_view args) {
   return reply;
 }
 
-std::string handle_set(ShellContext& ctx, std::string_view args) {
-  std::string_view rest = args;
-  std::string_view key = take_word(rest);
-  if (key.empty() || rest.empty()) return usage_error("set");
+// Why the shell may not write (set or delete) `key`: malformed, or the daemon writes it itself. Empty if it
+// may.
+std::string write_problem(ShellContext& ctx, std::string_view key) {
   if (auto bad = key_problem(key); !bad.empty()) return bad;
   if (ctx.hooks.owned_key) {
     if (const std::string why = ctx.hooks.owned_key(key); !why.empty())
       return shell_error("key " + kb::quote_text(key) + ": " + why);
   }
+  return {};
+}
+
+std::string handle_set(ShellContext& ctx, std::string_view args) {
+  std::string_view rest = args;
+  std::string_view key = take_word(rest);
+  if (key.empty() || rest.empty()) return usage_error("set");
+  if (auto bad = write_problem(ctx, key); !bad.empty()) return bad;
   kb::Value value;
   if (Status s = kb::parse_value(rest, value); !s.ok()) return shell_error(s.message());
   // Readers of a key expect the type it has (get_double() of a string is nothing): a write that changes it
@@ -138,6 +145,18 @@ std::string handle_set(ShellContext& ctx, std::string_view args) {
     reply = std::string(key) + "=<written, too long to echo: " + std::to_string(text.size()) + " bytes>\n";
   }
   return reply;
+}
+
+// A deletion is a write of a tombstone (docs/KB.md): it gossips like a set, and a later set of any type
+// revives the key. Deleting an absent key writes nothing, so it is an ERR, as get says.
+std::string handle_del(ShellContext& ctx, std::string_view args) {
+  auto w = words(args);
+  if (w.size() != 1) return usage_error("del");
+  const std::string_view key = w[0];
+  if (auto bad = write_problem(ctx, key); !bad.empty()) return bad;
+  if (!ctx.kb.get(key)) return shell_error("no such key: " + std::string(key));
+  if (Status s = ctx.kb.erase(key); !s.ok()) return shell_error(s.message());
+  return std::string(key) + "=<deleted>\n";
 }
 
 std::string handle_stats(ShellContext& ctx, std::string_view args) {
@@ -180,6 +199,10 @@ constexpr std::array kCommands = {
                  false, handle_list},
     ShellCommand{"set", "set KEY VALUE",
                  "writes VALUE (42, 1.5, \"text\", [1,2], [1.5]) and prints KEY=VALUE", true, handle_set},
+    ShellCommand{"del", "del KEY",
+                 "deletes KEY (gossiped and merged like a write) and prints KEY=<deleted>; a later set may "
+                 "give it any type",
+                 true, handle_del},
     ShellCommand{"stats", "stats", "prints the daemon's counters and the shell.* counters", false,
                  handle_stats},
     ShellCommand{"algorithm", "algorithm NAME [K=V ...]",

@@ -37,8 +37,8 @@ struct ShellHooks {
   std::function<std::string()> stats;
   /// Switches this agent's algorithm to `name` with `args`; an error (kept algorithm) names the reason.
   std::function<Status(const std::string& name, const AlgorithmArgs& args)> switch_algorithm;
-  /// Why `set` may not write `key` (the daemon writes it itself, so a shell write would be overwritten at
-  /// once), or empty if it may. Empty function: every key may be written.
+  /// Why `set` and `del` may not write `key` (the daemon writes it itself, so a shell write would be
+  /// overwritten at once), or empty if it may. Empty function: every key may be written.
   std::function<std::string(std::string_view key)> owned_key;
 };
 

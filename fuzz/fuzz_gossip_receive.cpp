@@ -1,13 +1,16 @@
 // Feeds arbitrary datagrams through the full gossip receive path (GossipReceiver::handle_datagram, no
 // sockets). The first byte picks the receiver: even = unauthenticated, odd = keyed; for the keyed one, bit 1
 // set means the fuzzer's bytes get a valid MAC appended (all-zero key), so the records behind the MAC check
-// are explored too. Invariants: a rejected datagram changes nothing in the KB, and no local key ever enters
+// are explored too. Invariants: a rejected datagram changes nothing in the KB, no local key ever enters
+// it, and a tombstone (type 6) an accepted datagram carried leaves its key absent unless a newer value holds
 // it.
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <span>
 #include <vector>
 
+#include "kb/codec.h"
 #include "kb/gossip_receiver.h"
 #include "kb/gossip_wire.h"
 
@@ -22,6 +25,27 @@ struct Receivers {
   GossipReceiver plain{kb_plain, "flotilla", writer_id_for("fuzz"), std::nullopt, counters};
   GossipReceiver keyed{kb_keyed, "flotilla", writer_id_for("fuzz"), GossipKey{}, counters};  // all-zero key
 };
+
+// After an accepted datagram, each tombstone it carried (unless refused for its clock) either won, so the key
+// reads as absent, or lost to a strictly newer value the key now holds.
+void check_tombstones(std::span<const uint8_t> datagram, const KnowledgeBase& kb, uint64_t clock_before) {
+  GossipHeader h;
+  size_t header_bytes = 0;
+  if (parse_header(datagram, h, header_bytes) != WireError::kNone) std::abort();
+  const size_t end = datagram.size() - ((h.flags & kFlagAuthenticated) != 0 ? kMacBytes : 0);
+  std::vector<Record> records;
+  if (!decode_records(datagram.subspan(header_bytes, end - header_bytes), h.record_count, LocalKeys::kReject,
+                      records)
+           .ok())
+    std::abort();
+  for (const Record& r : records) {
+    if (!is_deleted(r.value) ||
+        r.version.clock - std::min(r.version.clock, clock_before) > kDefaultMaxClockAhead)
+      continue;
+    const std::optional<Record> held = kb.get_record(r.key);
+    if (held && !(held->version > r.version)) std::abort();
+  }
+}
 
 }  // namespace
 
@@ -39,5 +63,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (v != DatagramVerdict::kAccepted && (kb.clock() != clock_before || kb.size() != size_before))
     std::abort();
   if (kb.size() != size_before && !kb.records(".").empty()) std::abort();
+  if (v == DatagramVerdict::kAccepted) check_tombstones(datagram, kb, clock_before);
   return 0;
 }

@@ -5,7 +5,9 @@
 //             the bytes signed with a valid MAC (past the check: the authenticated path)
 //   bit 2: shell.allow_set; bit 3: the request comes from loopback.
 // Invariants: every reply fits one datagram; an ERR reply is one line; on the keyed shell, bytes not signed
-// by us never change the knowledge base; a request we signed is never refused for its MAC (replays aside).
+// by us never change the knowledge base; a request we signed is never refused for its MAC (replays aside);
+// only `del` ever prints `KEY=<deleted>` (get and list never show a tombstone), and then KEY reads as absent
+// and is not one the daemon owns (agent.boat1.speed here).
 #include <sodium.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -51,6 +53,9 @@ ShellHooks fuzz_hooks() {
   hooks.switch_algorithm = [](const std::string& name, const AlgorithmArgs&) {
     return name == "hold" ? Status() : Status::error("algorithm: unknown \"" + name + "\"");
   };
+  hooks.owned_key = [](std::string_view key) {
+    return key == "agent.boat1.speed" ? std::string("published every tick") : std::string();
+  };
   return hooks;
 }
 
@@ -87,6 +92,16 @@ void check_reply(const std::string& reply) {
   }
 }
 
+void check_deletion(std::string_view request, const std::string& reply, const kb::KnowledgeBase& kb) {
+  // One line ending so: a value's text never ends in "<deleted>" (a key may, so look at the end only).
+  constexpr std::string_view kMark = "=<deleted>\n";
+  if (!reply.ends_with(kMark) || reply.find('\n') != reply.size() - 1) return;
+  FLOTILLA_FUZZ_CHECK(trimmed(request).starts_with("del"));
+  const std::string key = reply.substr(0, reply.size() - kMark.size());
+  FLOTILLA_FUZZ_CHECK(!kb.get(key).has_value());
+  FLOTILLA_FUZZ_CHECK(key != "agent.boat1.speed");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -104,7 +119,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (path == 1) {
       const uint64_t clock_before = s.kb_keyed.clock();
       const size_t size_before = s.kb_keyed.size();
-      check_reply(s.keyed->execute(request, loopback, /* authenticated = */ false));
+      const std::string reply = s.keyed->execute(request, loopback, /* authenticated = */ false);
+      check_reply(reply);
+      check_deletion(request, reply, s.kb_keyed);
       FLOTILLA_FUZZ_CHECK(s.kb_keyed.clock() == clock_before && s.kb_keyed.size() == size_before);
     } else {
       // Distinct timestamps within the skew window, so a repeated request is not a replay at once.
@@ -112,13 +129,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const std::string text = sign_request(fuzz_key(), stamp, trimmed(request));
       const std::string reply = s.keyed->execute(text, loopback, /* authenticated = */ false);
       check_reply(reply);
+      check_deletion(request, reply, s.kb_keyed);
       if (!trimmed(request).empty()) {
         FLOTILLA_FUZZ_CHECK(!reply.starts_with("ERR mac:") || reply.starts_with("ERR mac: replayed"));
       }
     }
   } else {
     s.plain->set_allow_set(allow_set);
-    check_reply(s.plain->execute(request, loopback, /* authenticated = */ false));
+    const std::string reply = s.plain->execute(request, loopback, /* authenticated = */ false);
+    check_reply(reply);
+    check_deletion(request, reply, s.kb_plain);
   }
   return 0;
 }

@@ -11,6 +11,7 @@ struct PayloadSize {
   size_t operator()(const std::string& s) const { return 4 + s.size(); }
   size_t operator()(const std::vector<int64_t>& v) const { return 4 + 8 * v.size(); }
   size_t operator()(const std::vector<double>& v) const { return 4 + 8 * v.size(); }
+  size_t operator()(Deleted) const { return 0; }
 };
 
 // key_len(1) key type(1) clock(8) writer(8)
@@ -42,6 +43,8 @@ void encode_record(const Record& record, ByteWriter& out) {
         } else if constexpr (std::is_same_v<T, std::string>) {
           out.u32(static_cast<uint32_t>(v.size()));
           out.bytes(v);
+        } else if constexpr (std::is_same_v<T, Deleted>) {
+          // A tombstone has no payload.
         } else {
           out.u32(static_cast<uint32_t>(v.size()));
           for (auto x : v) {
@@ -133,6 +136,9 @@ Status decode_record(ByteReader& in, LocalKeys local, Record& out) {
       }
       break;
     }
+    case ValueType::kDeleted:
+      value = Deleted{};  // no payload: the next record (or the end) follows the writer field
+      break;
   }
   out = Record{std::move(key), std::move(value), version};
   return Status();
@@ -140,9 +146,9 @@ Status decode_record(ByteReader& in, LocalKeys local, Record& out) {
 
 Status decode_records(std::span<const uint8_t> bytes, uint32_t count, LocalKeys local,
                       std::vector<Record>& out) {
-  // The smallest record is kFixedBytes + 1 key byte + 4 (an empty string or array): a count beyond that is a
-  // lie, reject before reserving.
-  if (size_t{count} * (kFixedBytes + 1 + 4) > bytes.size()) {
+  // The smallest record is kFixedBytes + 1 key byte (a tombstone): a count beyond that is a lie, reject
+  // before reserving.
+  if (size_t{count} * (kFixedBytes + 1) > bytes.size()) {
     return fail("record count " + std::to_string(count) + " exceeds what " + std::to_string(bytes.size()) +
                 " bytes can hold");
   }

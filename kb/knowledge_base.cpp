@@ -11,8 +11,13 @@
 namespace flotilla::kb {
 namespace detail {
 
-// Type byte 0 means "never set".
+// Type byte 0 means "never set"; kDeleted marks a tombstone. Readers treat both as absent.
 constexpr uint8_t kUnset = 0;
+constexpr uint8_t kDeleted = static_cast<uint8_t>(ValueType::kDeleted);
+
+inline bool holds_value(uint8_t type) {
+  return type != kUnset && type != kDeleted;
+}
 
 inline bool is_scalar(uint8_t type) {
   return type == static_cast<uint8_t>(ValueType::kInt64) || type == static_cast<uint8_t>(ValueType::kDouble);
@@ -235,6 +240,14 @@ void KnowledgeBase::write_local_scalar(Slot& s, uint8_t type, uint64_t bits) {
   detail::unlock(s, odd);
 }
 
+Status KnowledgeBase::erase(std::string_view key) {
+  return set(key, Deleted{});
+}
+
+void KnowledgeBase::erase(Handle h) {
+  write_local(*h.slot_, Deleted{});
+}
+
 Status KnowledgeBase::set(std::string_view key, Value value) {
   if (std::string_view why = key_error(key); !why.empty()) {
     return Status::error("key \"" + std::string(key.substr(0, 64)) + "\": " + std::string(why));
@@ -262,7 +275,7 @@ std::optional<Value> KnowledgeBase::get(Handle h) const {
   if (detail::is_scalar(r.type)) return detail::scalar_value(r.type, r.bits);
   const uint32_t odd = detail::lock(s);
   std::optional<Value> v;
-  if (s.type.load(std::memory_order_relaxed) != detail::kUnset) v = detail::value_locked(s);
+  if (detail::holds_value(s.type.load(std::memory_order_relaxed))) v = detail::value_locked(s);
   detail::unlock(s, odd);
   return v;
 }
@@ -304,7 +317,7 @@ std::optional<Record> KnowledgeBase::get_record(std::string_view key) const {
   if (s == nullptr) return std::nullopt;
   const uint32_t odd = detail::lock(*s);
   std::optional<Record> r;
-  if (s->type.load(std::memory_order_relaxed) != detail::kUnset)
+  if (detail::holds_value(s->type.load(std::memory_order_relaxed)))
     r = Record{s->key, detail::value_locked(*s), s->version};
   detail::unlock(*s, odd);
   return r;
@@ -371,13 +384,14 @@ std::vector<Record> KnowledgeBase::collect_deltas() {
   return out;
 }
 
-std::vector<Record> KnowledgeBase::scan(const std::function<bool(const Slot&)>& keep) const {
+std::vector<Record> KnowledgeBase::scan(bool tombstones, const std::function<bool(const Slot&)>& keep) const {
   std::vector<Record> out;
   const uint32_t count = static_cast<uint32_t>(size());
   for (uint32_t i = 0; i < count; ++i) {
     const Slot& s = *slot_at(i);
     const uint32_t odd = detail::lock(s);
-    if (s.type.load(std::memory_order_relaxed) != detail::kUnset && keep(s)) {
+    const uint8_t type = s.type.load(std::memory_order_relaxed);
+    if (type != detail::kUnset && (tombstones || type != detail::kDeleted) && keep(s)) {
       out.push_back(Record{s.key, detail::value_locked(s), s.version});
     }
     detail::unlock(s, odd);
@@ -387,11 +401,18 @@ std::vector<Record> KnowledgeBase::scan(const std::function<bool(const Slot&)>& 
 }
 
 std::vector<Record> KnowledgeBase::records(std::string_view prefix) const {
-  return scan([&](const Slot& s) { return std::string_view(s.key).starts_with(prefix); });
+  return scan(/*tombstones=*/false,
+              [&](const Slot& s) { return std::string_view(s.key).starts_with(prefix); });
+}
+
+std::vector<Record> KnowledgeBase::all_records() const {
+  return scan(/*tombstones=*/true, [](const Slot&) { return true; });
 }
 
 std::vector<Record> KnowledgeBase::records_written_by(WriterId writer) const {
-  return scan([&](const Slot& s) { return s.global && s.version.writer == writer; });
+  // Tombstones included: a deletion is re-sent like the writer's other writes, so a peer that missed it
+  // (offline, or a lost datagram) still learns it.
+  return scan(/*tombstones=*/true, [&](const Slot& s) { return s.global && s.version.writer == writer; });
 }
 
 }  // namespace flotilla::kb

@@ -1,7 +1,8 @@
 // The knowledge base: a thread-safe, typed key-value store, the only state algorithms see.
 //
 // Keys are never removed once created, so record slots never move: a Handle stays valid for the life of the
-// KnowledgeBase and reads through it need no lookup. Scalar reads (int64, double) are lock-free (a per-record
+// KnowledgeBase and reads through it need no lookup. A deletion is a write of a tombstone (kb::Deleted): the
+// slot stays, readers see the key as absent. Scalar reads (int64, double) are lock-free (a per-record
 // sequence lock); writes and reads of strings/arrays take a per-record spin lock. Merge rule and layout:
 // docs/KB.md.
 #pragma once
@@ -71,16 +72,22 @@ class KnowledgeBase {
   void set(Handle h, double value);
   void set(Handle h, Value value);
 
-  /// The value of `key`, or nullopt if it was never set.
+  /// Deletes `key` locally: writes a tombstone (kb::Deleted) with a new version, which travels and merges
+  /// like any write; a later write of any type revives the key. Fails if the key is invalid.
+  /// @see set
+  Status erase(std::string_view key);
+  void erase(Handle h);
+
+  /// The value of `key`, or nullopt if it was never set or is deleted.
   std::optional<Value> get(std::string_view key) const;
   std::optional<Value> get(Handle h) const;
-  /// A double (int64 values convert), or nullopt if unset or of another type. Lock-free.
+  /// A double (int64 values convert), or nullopt if unset, deleted or of another type. Lock-free.
   std::optional<double> get_double(std::string_view key) const;
   std::optional<double> get_double(Handle h) const;
-  /// An int64, or nullopt if unset or of another type. Lock-free.
+  /// An int64, or nullopt if unset, deleted or of another type. Lock-free.
   std::optional<int64_t> get_int(std::string_view key) const;
   std::optional<int64_t> get_int(Handle h) const;
-  /// The whole record (value and version), or nullopt if unset.
+  /// The whole record (value and version), or nullopt if unset or deleted.
   std::optional<Record> get_record(std::string_view key) const;
 
   /// Merges a record from another replica: it wins iff its version is greater than the one held.
@@ -90,17 +97,21 @@ class KnowledgeBase {
   /// Puts back a record exactly as saved (snapshot load): like apply_remote() but local keys are allowed.
   ApplyResult restore(const Record& record);
 
-  /// Every global record changed by a local write since the last call, once each with its latest value.
-  /// Resets the changed set. No old values are queued.
+  /// Every global record changed by a local write since the last call, once each with its latest value
+  /// (tombstones included). Resets the changed set. No old values are queued.
   std::vector<Record> collect_deltas();
 
-  /// All set records whose key starts with `prefix`, sorted by key.
+  /// All set records whose key starts with `prefix`, sorted by key. Deleted keys are left out.
   std::vector<Record> records(std::string_view prefix = {}) const;
 
-  /// All set global records last written by `writer` (for anti-entropy resync), sorted by key.
+  /// Every set record, tombstones included, sorted by key (snapshots: a deletion must survive a restart).
+  std::vector<Record> all_records() const;
+
+  /// All set global records last written by `writer`, tombstones included (for anti-entropy resync), sorted
+  /// by key.
   std::vector<Record> records_written_by(WriterId writer) const;
 
-  /// Number of keys (including unset ones created by handle()).
+  /// Number of keys (including unset ones created by handle() and deleted ones).
   size_t size() const { return size_.load(std::memory_order_acquire); }
 
   /// The Lamport clock: greater than or equal to every version clock held. It never wraps: at 2^64 - 1 local
@@ -121,7 +132,7 @@ class KnowledgeBase {
   ApplyResult merge(const Record& record, bool allow_local);
   void advance_clock(uint64_t seen);
   uint64_t next_clock();  // clock_ + 1, saturating at UINT64_MAX (never wraps)
-  std::vector<Record> scan(const std::function<bool(const detail::Slot&)>& keep) const;
+  std::vector<Record> scan(bool tombstones, const std::function<bool(const detail::Slot&)>& keep) const;
 
   const WriterId self_;
   std::atomic<uint64_t> clock_{0};

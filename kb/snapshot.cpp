@@ -46,7 +46,7 @@ std::string parent_dir(const std::string& path) {
 
 Status save_snapshot(const KnowledgeBase& kb, const std::string& path) {
   if (sodium_init() < 0) return Status::error("libsodium failed to initialise");
-  std::vector<Record> all = kb.records();
+  std::vector<Record> all = kb.all_records();  // tombstones too: a deleted key must not come back
   std::vector<uint8_t> buf;
   ByteWriter w(buf);
   w.bytes(std::string_view(kMagic, sizeof(kMagic)));

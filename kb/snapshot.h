@@ -10,8 +10,9 @@
 
 namespace flotilla::kb {
 
-/// Writes every set record of `kb` to `path` atomically: a temporary file in the same folder is written,
-/// fsynced and renamed over `path`, then the folder is fsynced. On failure `path` is untouched.
+/// Writes every set record of `kb`, tombstones included, to `path` atomically: a temporary file in the same
+/// folder is written, fsynced and renamed over `path`, then the folder is fsynced. On failure `path` is
+/// untouched.
 Status save_snapshot(const KnowledgeBase& kb, const std::string& path);
 
 /// Reads `path` and restores its records into `kb` (each merged by version, so newer knowledge is kept).

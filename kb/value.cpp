@@ -16,6 +16,8 @@ std::string_view type_name(ValueType t) {
       return "int64[]";
     case ValueType::kDoubleArray:
       return "double[]";
+    case ValueType::kDeleted:
+      return "deleted";
   }
   return "unknown";
 }

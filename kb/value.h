@@ -16,10 +16,17 @@ enum class ValueType : uint8_t {
   kString = 3,
   kInt64Array = 4,
   kDoubleArray = 5,
+  kDeleted = 6,  ///< a tombstone: the key was deleted (no payload)
+};
+
+/// The value of a deleted key (a tombstone). It is written, versioned and merged like any other value, so
+/// a deletion reaches every replica; readers see the key as absent (docs/KB.md, "Deletion").
+struct Deleted {
+  friend bool operator==(const Deleted&, const Deleted&) = default;
 };
 
 /// One value; the variant index + 1 is its ValueType.
-using Value = std::variant<int64_t, double, std::string, std::vector<int64_t>, std::vector<double>>;
+using Value = std::variant<int64_t, double, std::string, std::vector<int64_t>, std::vector<double>, Deleted>;
 
 /// The wire type of `v`.
 inline ValueType type_of(const Value& v) {
@@ -28,10 +35,15 @@ inline ValueType type_of(const Value& v) {
 
 /// True if `t` is one of the ValueType enumerators.
 inline bool is_valid_type(uint8_t t) {
-  return t >= 1 && t <= 5;
+  return t >= 1 && t <= 6;
 }
 
-/// "int64", "double", "string", "int64[]", "double[]".
+/// True if `v` is a tombstone (the key was deleted).
+inline bool is_deleted(const Value& v) {
+  return std::holds_alternative<Deleted>(v);
+}
+
+/// "int64", "double", "string", "int64[]", "double[]", "deleted".
 std::string_view type_name(ValueType t);
 
 }  // namespace flotilla::kb

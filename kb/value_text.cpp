@@ -167,6 +167,9 @@ std::string format_value(const Value& v) {
       out.push_back(']');
       break;
     }
+    case ValueType::kDeleted:
+      out = "<deleted>";  // never parses: a tombstone is not a value anyone can set
+      break;
   }
   return out;
 }

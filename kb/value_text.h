@@ -16,7 +16,7 @@
 namespace flotilla::kb {
 
 /// The text form of `v`: one line, no newline; parse_value() gives back the same value (an empty int64[]
-/// comes back as an empty double[]).
+/// comes back as an empty double[]). A tombstone prints as `<deleted>`, which does not parse.
 /// @see parse_value
 std::string format_value(const Value& v);
 

@@ -107,6 +107,26 @@ TEST_F(TwoDaemons, SetOnOneGetFromTheOther) {
             "agent.boat1.location=[0.0,0.0,0.0]");
 }
 
+// Tests that `del` on one daemon deletes the key on the other (issue 15, defect 13), that a key the daemon
+// owns is refused, and that the peer may then set the key with another type, which reaches the first.
+TEST_F(TwoDaemons, DelReachesThePeerAndSetRevivesWithAnotherType) {
+  ASSERT_EQ(udp_request(a_.shell_port, "set swarm.mistyped \"2.5\"").value_or(""),
+            "swarm.mistyped=\"2.5\"\n");
+  ASSERT_EQ(wait_for(b_.shell_port, "swarm.mistyped", "\"2.5\""), "swarm.mistyped=\"2.5\"");
+  EXPECT_TRUE(udp_request(a_.shell_port, "del agent.boat1.speed")
+                  .value_or("")
+                  .starts_with("ERR key \"agent.boat1.speed\": this daemon "));
+  EXPECT_EQ(udp_request(a_.shell_port, "del swarm.mistyped").value_or(""), "swarm.mistyped=<deleted>\n");
+  std::string reply;
+  for (int i = 0; i < 160 && reply != "ERR no such key: swarm.mistyped\n"; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    reply = udp_request(b_.shell_port, "get swarm.mistyped", 300).value_or("");
+  }
+  EXPECT_EQ(reply, "ERR no such key: swarm.mistyped\n");
+  EXPECT_EQ(udp_request(b_.shell_port, "set swarm.mistyped 2.5").value_or(""), "swarm.mistyped=2.5\n");
+  EXPECT_EQ(wait_for(a_.shell_port, "swarm.mistyped", "2.5"), "swarm.mistyped=2.5");
+}
+
 // Tests that swarm.algorithm switches every agent, and a bad name is refused while the old algorithm keeps
 // running.
 TEST_F(TwoDaemons, SwitchesAlgorithmThroughSwarmKey) {

@@ -122,6 +122,44 @@ TEST(ProtocolDocTest, TransportAppliesAHandAssembledKeyedDatagram) {
   expect_applied(path);
 }
 
+// Tests that a type 6 record (a tombstone: the fixed fields, no value) assembled from the document deletes
+// the key the document's first datagram wrote, and leaves the other one (issue 15, defect 13).
+TEST(ProtocolDocTest, TransportDeletesOnAHandAssembledTombstone) {
+  KnowledgeBase kb(writer_id_for("receiver"));
+  TransportConfig c;
+  c.agent_id = "receiver";
+  c.bind_host = "127.0.0.1";
+  c.port = 0;
+  c.warn_unauthenticated = false;
+  std::unique_ptr<GossipTransport> t;
+  ASSERT_TRUE(GossipTransport::create(kb, c, t).ok());
+  ASSERT_TRUE(t->start().ok());
+  send_raw(t->bound_port(), doc_datagram("thirdparty", 77, 1, nullptr));
+  ASSERT_TRUE(testing::pump_until([](double) {}, [&] { return t->counters().records_applied == 2; }));
+  const uint64_t sender = doc_sender_id("thirdparty");
+  Bytes d;
+  d.text("FLGS");
+  d.le(1, 1);
+  d.le(0, 1);
+  d.le(8, 1);
+  d.text("flotilla");
+  d.le(sender, 8);
+  d.le(77, 8);
+  d.le(2, 8);  // sequence 2
+  d.le(1, 2);  // one record
+  d.le(11, 1);
+  d.text("fleet.speed");
+  d.le(6, 1);  // deleted
+  d.le(5, 8);  // clock 5, after the write at 3
+  d.le(sender, 8);
+  ASSERT_EQ(d.b.size(), 41u + 19u + 10u);
+  send_raw(t->bound_port(), d.b);
+  ASSERT_TRUE(testing::pump_until([](double) {}, [&] { return t->counters().records_applied == 3; }));
+  EXPECT_FALSE(kb.get("fleet.speed").has_value());
+  EXPECT_EQ(kb.get("fleet.name"), std::optional<Value>(std::string("kayak")));
+  EXPECT_EQ(t->counters().rejected_malformed, 0u);
+}
+
 // Tests that the document's sender id is the writer id the KB uses for the same agent id.
 TEST(ProtocolDocTest, SenderIdMatchesWriterId) {
   EXPECT_EQ(doc_sender_id("boat1"), writer_id_for("boat1"));

@@ -114,6 +114,62 @@ TEST(Codec, RejectsInvalidFields) {
   EXPECT_TRUE(decode_records(one(1, 1, ".k"), 1, LocalKeys::kAccept, out).ok());
 }
 
+// Tests that a tombstone (type 6, issue 15 defect 13) is the fixed fields with no payload, 19 bytes with a
+// 1-byte key, and decodes back to a Deleted record between other records.
+TEST(Codec, TombstoneHasTypeSixAndNoPayload) {
+  const Record tombstone{"k", Deleted{}, {3, 4}};
+  EXPECT_EQ(encoded_size(tombstone), 19u);
+  const std::vector<uint8_t> expected = {
+      1, 'k', 6,                 // key length, key, type deleted
+      3, 0,   0, 0, 0, 0, 0, 0,  // clock
+      4, 0,   0, 0, 0, 0, 0, 0,  // writer
+  };
+  EXPECT_EQ(encode_records(std::vector<Record>{tombstone}), expected);
+  std::vector<Record> records = sample_records();
+  records.insert(records.begin() + 2, Record{"agent.boat1.mistyped", Deleted{}, {11, 12}});
+  records.push_back(Record{"z", Deleted{}, {13, 14}});
+  std::vector<Record> out;
+  ASSERT_TRUE(
+      decode_records(encode_records(records), static_cast<uint32_t>(records.size()), LocalKeys::kReject, out)
+          .ok());
+  EXPECT_EQ(out, records);
+  EXPECT_TRUE(is_deleted(out[2].value));
+}
+
+// Tests that bad tombstone bytes get one error naming the record and field: a payload where none belongs
+// (trailing bytes), a truncated header, clock 0, a local key from the wire, and type 7 (still unknown).
+TEST(Codec, RejectsBadTombstoneBytes) {
+  const std::vector<uint8_t> good = encode_records(std::vector<Record>{Record{"k", Deleted{}, {3, 4}}});
+  std::vector<Record> out;
+  auto error = [&](std::vector<uint8_t> bytes, uint32_t count = 1) {
+    out.clear();
+    Status s = decode_records(bytes, count, LocalKeys::kReject, out);
+    if (s.ok()) return std::string("ok");
+    EXPECT_TRUE(out.empty());
+    return s.message();
+  };
+  std::vector<uint8_t> with_length = good;  // as if a tombstone carried a u32 length like a string
+  with_length.insert(with_length.end(), 4, 0);
+  EXPECT_EQ(error(with_length), "4 trailing bytes after 1 records");
+  const std::vector<uint8_t> kk = encode_records(std::vector<Record>{Record{"kk", Deleted{}, {3, 4}}});
+  EXPECT_EQ(error(std::vector<uint8_t>(kk.begin(), kk.end() - 1)), "record 0: key \"kk\": truncated header");
+  std::vector<uint8_t> clock0 = good;
+  clock0[3] = 0;
+  EXPECT_EQ(error(clock0), "record 0: key \"k\": clock 0");
+  std::vector<uint8_t> local = {2, '.', 'k'};
+  local.insert(local.end(), good.begin() + 2, good.end());
+  EXPECT_EQ(error(local), "record 0: local key \".k\" on the wire");
+  std::vector<uint8_t> type7 = good;
+  type7[2] = 7;
+  EXPECT_EQ(error(type7), "record 0: key \"k\": unknown type 7");
+  EXPECT_EQ(error(good), "ok");
+  // The smallest record is now a tombstone: a count past what 19-byte records fill is refused up front.
+  std::vector<uint8_t> two = good;
+  two.insert(two.end(), good.begin(), good.end());
+  EXPECT_EQ(error(two, 2), "ok");
+  EXPECT_EQ(error(two, 3), "record count 3 exceeds what 38 bytes can hold");
+}
+
 // Tests that random garbage never crashes the decoder and usually fails cleanly.
 TEST(Codec, SurvivesRandomGarbage) {
   std::mt19937_64 rng(1);

@@ -55,5 +55,71 @@ TEST(MergeProperty, ThreeWritersConvergeUnderAnyArrivalOrder) {
   }
 }
 
+// Tests that deletions interleaved with writes (and writes reviving deleted keys with another type) converge
+// under any arrival order with duplicates: every replica ends with the same records, tombstones and versions
+// included, and the same keys absent (issue 15, defect 13).
+TEST(MergeProperty, DeletesInterleavedWithWritesConverge) {
+  constexpr int kTrials = 300;
+  const std::vector<std::string> keys = {"a", "b", "c"};
+  int ended_deleted = 0;
+  int ended_revived = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    std::mt19937_64 rng(1000 + static_cast<uint64_t>(trial));
+    std::vector<std::unique_ptr<KnowledgeBase>> replicas;
+    for (WriterId w = 1; w <= 3; ++w) replicas.push_back(std::make_unique<KnowledgeBase>(w));
+    std::vector<std::pair<size_t, Record>> in_flight;
+    for (int step = 0; step < 40; ++step) {
+      size_t who = rng() % 3;
+      if (!in_flight.empty() && rng() % 3 == 0) {
+        const auto& [from, rec] = in_flight[rng() % in_flight.size()];
+        if (from != who) (void)replicas[who]->apply_remote(rec);
+      }
+      const std::string& key = keys[rng() % keys.size()];
+      switch (rng() % 3) {
+        case 0:
+          ASSERT_TRUE(replicas[who]->erase(key).ok());
+          break;
+        case 1:
+          ASSERT_TRUE(replicas[who]->set(key, static_cast<int64_t>(rng() % 1000)).ok());
+          break;
+        default:
+          ASSERT_TRUE(replicas[who]->set(key, std::string(1 + rng() % 3, 'x')).ok());
+          break;
+      }
+      for (Record& r : replicas[who]->collect_deltas()) in_flight.emplace_back(who, std::move(r));
+    }
+    for (size_t to = 0; to < 3; ++to) {
+      std::vector<std::pair<size_t, Record>> order = in_flight;
+      for (size_t i = 0; i < in_flight.size() / 4; ++i) order.push_back(in_flight[rng() % in_flight.size()]);
+      std::shuffle(order.begin(), order.end(), rng);
+      for (const auto& [from, rec] : order) {
+        if (from != to) (void)replicas[to]->apply_remote(rec);
+      }
+    }
+    const std::vector<Record> all0 = replicas[0]->all_records();
+    for (size_t i = 1; i < 3; ++i) {
+      ASSERT_EQ(all0, replicas[i]->all_records()) << "trial " << trial << " replica " << i;
+      ASSERT_EQ(replicas[0]->records(), replicas[i]->records()) << "trial " << trial << " replica " << i;
+    }
+    for (const Record& r : all0) {
+      EXPECT_EQ(replicas[0]->get(r.key).has_value(), !is_deleted(r.value)) << "trial " << trial;
+      if (is_deleted(r.value)) ++ended_deleted;
+    }
+    // A key whose winning write came after some deletion of it (in version order) was revived.
+    for (const Record& r : all0) {
+      if (is_deleted(r.value)) continue;
+      for (const auto& [from, rec] : in_flight) {
+        if (rec.key == r.key && is_deleted(rec.value) && rec.version < r.version) {
+          ++ended_revived;
+          break;
+        }
+      }
+    }
+  }
+  // The trials exercise both outcomes, so the property is not vacuous.
+  EXPECT_GT(ended_deleted, kTrials / 4);
+  EXPECT_GT(ended_revived, kTrials / 4);
+}
+
 }  // namespace
 }  // namespace flotilla::kb

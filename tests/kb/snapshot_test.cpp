@@ -59,6 +59,40 @@ TEST_F(SnapshotTest, RoundTripsRecordsAndVersions) {
   EXPECT_EQ(st.st_mode & 0777, 0600u);
 }
 
+// Tests that a snapshot keeps tombstones (issue 15, defect 13): after a restart the deleted keys are still
+// absent, and a peer's stale copy of the old value (or the old value restored late) cannot revive them; the
+// file stays format version 1.
+TEST_F(SnapshotTest, KeepsTombstonesSoAStaleRecordCannotRevive) {
+  KnowledgeBase a(1);
+  fill(a);
+  const Record old_speed = *a.get_record("agent.b.speed");
+  ASSERT_TRUE(a.erase("agent.b.speed").ok());
+  ASSERT_TRUE(a.erase("agent.a.name").ok());
+  ASSERT_TRUE(a.erase(".local.counter").ok());
+  ASSERT_TRUE(save_snapshot(a, path_).ok());
+  const std::vector<uint8_t> bytes = read_file();
+  ASSERT_GE(bytes.size(), 12u);
+  EXPECT_EQ(bytes[8], 1);  // format version 1: the record codec just has one more type
+
+  KnowledgeBase b(1);
+  size_t loaded = 0;
+  ASSERT_TRUE(load_snapshot(path_, b, &loaded).ok());
+  EXPECT_EQ(loaded, 4u);
+  EXPECT_EQ(b.all_records(), a.all_records());
+  for (const char* key : {"agent.b.speed", "agent.a.name", ".local.counter"})
+    EXPECT_FALSE(b.get(key).has_value()) << key;
+  ASSERT_EQ(b.records().size(), 1u);
+  EXPECT_EQ(b.apply_remote(old_speed), ApplyResult::kStale);
+  EXPECT_FALSE(b.get("agent.b.speed").has_value());
+
+  // Loading into a KB that already holds the old values (older than the deletions) deletes them.
+  KnowledgeBase c(1);
+  fill(c);
+  ASSERT_TRUE(load_snapshot(path_, c).ok());
+  EXPECT_FALSE(c.get("agent.b.speed").has_value());
+  EXPECT_FALSE(c.get("agent.a.name").has_value());
+}
+
 // Tests that every truncation of a snapshot is rejected and the KB is left unchanged.
 TEST_F(SnapshotTest, RejectsTruncation) {
   KnowledgeBase a(1);
