@@ -28,25 +28,101 @@ double closest_approach(const Eigen::Vector2d& p, const Eigen::Vector2d& w, cons
   return (p + t * rel_v).norm();
 }
 
+// Worst (closest approach - radius), capped at 0, of a path sampled every dt_s (path[k] at k * dt_s).
+double sampled_clearance(const std::vector<Eigen::Vector2d>& path, double dt_s,
+                         const std::vector<KeepOut>& keep_outs) {
+  double clearance = 0.0;
+  for (const KeepOut& o : keep_outs) {
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const Eigen::Vector2d obstacle = o.centre_m + (static_cast<double>(k) * dt_s) * o.velocity_mps;
+      clearance = std::min(clearance, (path[k] - obstacle).norm() - o.radius_m);
+    }
+  }
+  return clearance;
+}
+
 }  // namespace
 
+double CollisionAvoider::path_clearance(const Eigen::Vector2d& own_m, double rad, double horizon_s,
+                                        const std::optional<OwnMotion>& motion) {
+  const double speed = std::max(params_.speed_mps, 0.1);
+  if (!motion || params_.turn_radius_m <= 0) {
+    const Eigen::Vector2d v = speed * Eigen::Vector2d(std::cos(rad), std::sin(rad));
+    double clearance = 0.0;
+    for (const KeepOut& o : considered_)
+      clearance = std::min(clearance,
+                           closest_approach(o.centre_m - own_m, o.velocity_mps, v, horizon_s) - o.radius_m);
+    return clearance;
+  }
+  // Turn the short way at turn speed / radius until pointing along rad, then straight on at speed.
+  const double dt = std::max(params_.sample_s, 0.01);
+  const auto steps = static_cast<std::size_t>(std::ceil(horizon_s / dt));
+  const double turn_speed = std::max(params_.turn_speed_mps, motion->speed_mps);
+  const double rate = turn_speed / params_.turn_radius_m;
+  const double turn = wrap_pi(rad - motion->heading_rad);
+  double heading = motion->heading_rad, left = std::abs(turn);
+  path_.assign(1, own_m);
+  for (std::size_t k = 1; k <= steps; ++k) {
+    double v = speed;
+    if (left > 0) {
+      const double step = std::min(left, rate * dt);
+      heading += turn < 0 ? -step : step;
+      left -= step;
+      v = turn_speed;
+    }
+    path_.push_back(path_.back() + v * dt * Eigen::Vector2d(std::cos(heading), std::sin(heading)));
+  }
+  return sampled_clearance(path_, dt, considered_);
+}
+
+double CollisionAvoider::stop_clearance(const Eigen::Vector2d& own_m, double horizon_s,
+                                        const OwnMotion& motion) const {
+  // First-order slow-down, time constant stopping_s / 3: about 95 % of the way to rest by stopping_s.
+  const double tau = std::max(params_.stopping_s / 3, 0.05);
+  const double dt = std::max(params_.sample_s, 0.01);
+  const auto steps = static_cast<std::size_t>(std::ceil(horizon_s / dt));
+  const Eigen::Vector2d along(std::cos(motion.heading_rad), std::sin(motion.heading_rad));
+  std::vector<Eigen::Vector2d> coast;
+  coast.reserve(steps + 1);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    coast.push_back(own_m + motion.speed_mps * tau * (1 - std::exp(-t / tau)) * along);
+  }
+  return sampled_clearance(coast, dt, considered_);
+}
+
 SteerDecision CollisionAvoider::steer(double now_s, const Eigen::Vector2d& own_m,
-                                      const Eigen::Vector2d& goal_m, const std::vector<KeepOut>& keep_outs) {
+                                      const Eigen::Vector2d& goal_m, const std::vector<KeepOut>& keep_outs,
+                                      const std::optional<OwnMotion>& motion) {
   SteerDecision out;
-  // 1. A goal inside a keep-out disk moves onto its rim.
+  // 1. A goal inside a keep-out disk (its settling disk, if it has one: that is how close it may be once
+  // there) moves onto its rim.
   Eigen::Vector2d goal = goal_m;
   for (const KeepOut& k : keep_outs) {
     if (!usable(k)) continue;
+    const double radius = k.settle_radius_m > 0 ? std::min(k.radius_m, k.settle_radius_m) : k.radius_m;
     Eigen::Vector2d from_centre = goal - k.centre_m;
-    if (from_centre.norm() >= k.radius_m) continue;
+    if (from_centre.norm() >= radius) continue;
     if (from_centre.norm() < kTiny) from_centre = own_m - k.centre_m;
     if (from_centre.norm() < kTiny) from_centre = Eigen::Vector2d::UnitX();
-    goal = k.centre_m + k.radius_m * from_centre.normalized();
+    goal = k.centre_m + radius * from_centre.normalized();
   }
   out.target_m = goal;
   const Eigen::Vector2d to_goal = goal - own_m;
   const double distance = to_goal.norm();
-  if (distance < std::max(kTiny, params_.settle_m)) return out;
+  if (distance < kTiny) return out;
+  const bool settling = distance < params_.settle_m;
+  considered_.clear();
+  for (const KeepOut& k : keep_outs) {
+    if (!usable(k)) continue;
+    if (!settling) {
+      considered_.push_back(k);
+    } else if (k.settle_radius_m > 0 && std::isfinite(k.settle_radius_m)) {
+      considered_.push_back(k);
+      considered_.back().radius_m = std::min(k.radius_m, k.settle_radius_m);
+    }
+  }
+  if (considered_.empty()) return out;
   const double goal_rad = std::atan2(to_goal.y(), to_goal.x());
   out.heading_rad = goal_rad;
   const double speed = std::max(params_.speed_mps, 0.1);
@@ -65,13 +141,7 @@ SteerDecision CollisionAvoider::steer(double now_s, const Eigen::Vector2d& own_m
       if (sign > 0 && (k == 0 || k == n / 2)) continue;
       const double off = sign * k * step;
       const double rad = goal_rad + off;
-      const Eigen::Vector2d v = speed * Eigen::Vector2d(std::cos(rad), std::sin(rad));
-      double clearance = 0.0;  // worst (closest approach - radius), capped at 0: every safe heading ties
-      for (const KeepOut& o : keep_outs) {
-        if (!usable(o)) continue;
-        const double gap = closest_approach(o.centre_m - own_m, o.velocity_mps, v, horizon) - o.radius_m;
-        clearance = std::min(clearance, gap);
-      }
+      const double clearance = path_clearance(own_m, rad, horizon, motion);
       double cost = std::abs(off);
       if (remember && k != 0) cost += params_.turn_cost * std::abs(wrap_pi(rad - last_->heading_rad));
       const bool better =
@@ -85,6 +155,17 @@ SteerDecision CollisionAvoider::steer(double now_s, const Eigen::Vector2d& own_m
   }
   out.safe = best_clearance >= -kTiny;
   out.heading_rad = best_rad;
+  if (!out.safe && motion && params_.turn_radius_m > 0) {
+    const double stop = stop_clearance(own_m, horizon, *motion);
+    if (stop > best_clearance + kTiny) {  // no turn is safe, and stopping keeps clearer
+      out.detour = true;
+      out.safe = stop >= -kTiny;
+      out.heading_rad = motion->heading_rad;
+      out.target_m = own_m;
+      last_.reset();
+      return out;
+    }
+  }
   if (best_rad == goal_rad && out.safe) {
     last_.reset();
     return out;

@@ -11,6 +11,8 @@ namespace {
 
 constexpr double kMaxPredictS = 60.0;
 constexpr double kMaxDetectRangeM = 1e6;
+// While settling into a slot, a team-mate keeps this fraction of its keep-out disk (turning model only).
+constexpr double kSettleMateFraction = 0.8;
 
 Status read_assign_mode(const AlgorithmArgs& args, SlotAssignMode& out) {
   auto it = args.find("assign");
@@ -43,9 +45,9 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
                                 std::unique_ptr<Algorithm>& out) {
   std::unique_ptr<FormationAlgorithm> a(new FormationAlgorithm());
   a->kind_ = kind;
-  if (Status s = check_known_args(
-          args, {"vip", "photographer", "protectors", "buffer", "distance", "assign", "hysteresis",
-                 "predict_s", "detect_range", "detect_from", "idle", "tolerance", "clearance"});
+  if (Status s = check_known_args(args, {"vip", "photographer", "protectors", "buffer", "distance", "assign",
+                                         "hysteresis", "predict_s", "detect_range", "detect_from", "idle",
+                                         "tolerance", "clearance", "turn_radius"});
       !s.ok()) {
     return s;
   }
@@ -85,6 +87,7 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   }
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "clearance", 0.0, 100.0, a->clearance_m_); !s.ok()) return s;
+  if (Status s = read_double(args, "turn_radius", 0.0, 100.0, a->turn_radius_m_); !s.ok()) return s;
   if (a->predict_s_ > 0) {
     TrackPredictorParams tp;
     tp.max_predict_s = kMaxPredictS;
@@ -93,15 +96,27 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     a->predictor_ = std::move(created).value();
   }
   if (a->clearance_m_ > 0) {
-    // Team-mates' disks stay smaller than the slot spacing, so a neighbour in its slot never covers ours.
-    const double mate_m = std::min(a->clearance_m_, 0.5 * a->params_.buffer_m);
+    // Team-mates' disks stay smaller than the slot spacing, so a neighbour in its slot never covers ours;
+    // with the turning model that holds for their settling disks, and on the way team-mates keep the full
+    // clearance (GPS noise on both boats eats half a metre of a 1 m disk).
+    const double slot_m = std::min(a->clearance_m_, 0.5 * a->params_.buffer_m);
+    const double mate_m = a->turn_radius_m_ > 0 ? a->clearance_m_ : slot_m;
     std::vector<std::string> ids = {vip, photographer};
     std::vector<double> radii = {a->clearance_m_, a->clearance_m_};
     for (const std::string& p : a->protectors_) {
       ids.push_back(p);
       radii.push_back(mate_m);
     }
-    a->traffic_ = TrafficAvoidance(std::move(ids), std::move(radii));
+    // With the turning model the VIP keeps its disk even while settling into a slot near it, and
+    // team-mates keep a smaller one (the slots are buffer apart); with straight lines that made boats
+    // collide more (docs/PAPER.md), so there nothing is avoided while settling.
+    std::vector<double> settle_radii;
+    if (a->turn_radius_m_ > 0) {
+      settle_radii = {a->clearance_m_, 0.0};  // the VIP, the photographer
+      settle_radii.resize(ids.size(), kSettleMateFraction * slot_m);
+    }
+    a->traffic_ =
+        TrafficAvoidance(std::move(ids), std::move(radii), std::move(settle_radii), a->turn_radius_m_);
   }
   a->vip_view_ = FleetView({vip, photographer});
   a->protector_view_ = FleetView(a->protectors_);
@@ -224,8 +239,10 @@ void FormationAlgorithm::execute(AlgorithmContext& ctx) {
   }
   const Eigen::Vector2d own = pose.position.head<2>();
   if (!formed && idle_hold_) {
-    // GAMS: a protector stays where it started until it knows whom to block.
-    (void)ctx.platform.move_to(*start_m_, tolerance_m_);
+    // GAMS: a protector stays where it started until it knows whom to block, giving way to traffic (a
+    // drifting VIP must not run into a protector holding its start).
+    const Eigen::Vector2d s = traffic_.steer(ctx, own, start_m_->head<2>());
+    (void)ctx.platform.move_to(Eigen::Vector3d(s.x(), s.y(), *altitude_m_), tolerance_m_);
     publish(ctx, -1, false);
     return;
   }

@@ -23,6 +23,8 @@
 ///   clearance=1.5     m, [0, 100]: keep this far from the VIP and the photographer, and
 ///                     min(clearance, buffer/2) from every other protector (CollisionAvoider,
 ///                     collision_avoidance.h, on the last known positions); 0 turns avoidance off
+///   turn_radius=0     m, [0, 100]: the radius this vehicle turns on (a boat: about 2.5); > 0 makes the
+///                     avoidance test the turns it can make from its heading instead of straight lines
 ///
 /// Each tick: read the VIP's, the photographer's and the protectors' positions from the KB (this agent's own
 /// from platform.pose()), compute the slots, choose this agent's slot, move_to it (keeping the altitude the
@@ -96,6 +98,7 @@ class FormationAlgorithm final : public Algorithm {
   std::optional<Eigen::Vector3d> start_m_;  // where the algorithm started (idle=hold)
   double tolerance_m_ = 1.0;
   double clearance_m_ = kDefaultClearanceM;
+  double turn_radius_m_ = 0.0;
   std::vector<std::string> protectors_;
 
   FleetView vip_view_{{}};        // [0] = vip, [1] = photographer

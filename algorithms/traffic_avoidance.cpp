@@ -2,9 +2,25 @@
 
 namespace flotilla::algorithms {
 
-TrafficAvoidance::TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m)
-    : view_(std::move(ids)), radii_m_(std::move(radii_m)) {
+namespace {
+
+CollisionAvoider make_avoider(double turn_radius_m) {
+  CollisionAvoiderParams params;
+  params.turn_radius_m = turn_radius_m;
+  return CollisionAvoider(params);
+}
+
+}  // namespace
+
+TrafficAvoidance::TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m,
+                                   std::vector<double> settle_radii_m, double turn_radius_m)
+    : view_(std::move(ids)),
+      radii_m_(std::move(radii_m)),
+      settle_radii_m_(std::move(settle_radii_m)),
+      turning_(turn_radius_m > 0),
+      avoider_(make_avoider(turn_radius_m)) {
   radii_m_.resize(view_.size(), 0.0);
+  settle_radii_m_.resize(view_.size(), 0.0);
 }
 
 Eigen::Vector2d TrafficAvoidance::steer(AlgorithmContext& ctx, const Eigen::Vector2d& own_m,
@@ -13,10 +29,15 @@ Eigen::Vector2d TrafficAvoidance::steer(AlgorithmContext& ctx, const Eigen::Vect
   for (std::size_t i = 0; i < view_.size(); ++i) {
     if (radii_m_[i] <= 0 || view_.id(i) == ctx.agent_id) continue;
     if (auto p = view_.position_m(ctx.kb, i))
-      keep_outs_.push_back({*p, radii_m_[i], view_.velocity_mps(ctx.kb, i)});
+      keep_outs_.push_back({*p, radii_m_[i], view_.velocity_mps(ctx.kb, i), settle_radii_m_[i]});
   }
   if (keep_outs_.empty()) return goal_m;
-  return avoider_.steer(ctx.now_s, own_m, goal_m, keep_outs_).target_m;
+  std::optional<OwnMotion> motion;
+  if (turning_) {
+    const hal::Pose pose = ctx.platform.pose();
+    motion = OwnMotion{pose.heading_rad, pose.speed_mps};
+  }
+  return avoider_.steer(ctx.now_s, own_m, goal_m, keep_outs_, motion).target_m;
 }
 
 }  // namespace flotilla::algorithms

@@ -21,8 +21,12 @@ inline constexpr double kDefaultClearanceM = 1.5;
 
 class TrafficAvoidance {
  public:
-  /// Avoids agents @p ids, agent i by @p radii_m[i] metres (a radius <= 0 ignores it).
-  TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m);
+  /// Avoids agents @p ids, agent i by @p radii_m[i] metres (a radius <= 0 ignores it), and by
+  /// @p settle_radii_m[i] while settling into a goal (KeepOut::settle_radius_m; missing: 0, not then). A
+  /// vehicle that turns on circles of @p turn_radius_m (> 0: a boat) is steered by the paths it can follow
+  /// (CollisionAvoiderParams::turn_radius_m), from its own pose.
+  TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m,
+                   std::vector<double> settle_radii_m = {}, double turn_radius_m = 0.0);
   /// Avoids nobody.
   TrafficAvoidance() : TrafficAvoidance({}, {}) {}
 
@@ -33,6 +37,8 @@ class TrafficAvoidance {
  private:
   FleetView view_;
   std::vector<double> radii_m_;
+  std::vector<double> settle_radii_m_;
+  bool turning_ = false;
   std::vector<KeepOut> keep_outs_;
   CollisionAvoider avoider_;
 };

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
+#include <utility>
 
 namespace flotilla::algorithms {
 namespace {
@@ -149,6 +152,72 @@ TEST(CollisionAvoider, HeadOnPairPassesClear) {
   }
   std::printf("closest approach of head-on pairs over 200 noisy runs: %.2f m (keep-out 1.5 m)\n", worst);
   EXPECT_GE(worst, 0.75);  // collision distance 0.5 m, plus margin
+}
+
+// A boat that cannot turn on the spot: it turns toward the point it is given at 0.4 m/s on a circle of
+// radius 2 m (the avoider below assumes 2.5 m, to be safe), goes at 1 m/s once it points there, and stops
+// within 0.3 m of it.
+struct ToyBoat {
+  Eigen::Vector2d position_m;
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+
+  void step(const Eigen::Vector2d& target_m, double dt_s) {
+    const Eigen::Vector2d to = target_m - position_m;
+    if (to.norm() < 0.3) {
+      speed_mps = 0;
+      return;
+    }
+    const double error = std::remainder(std::atan2(to.y(), to.x()) - heading_rad, 2 * M_PI);
+    const double max_turn = 0.4 / 2.0 * dt_s;
+    heading_rad += std::clamp(error, -max_turn, max_turn);
+    speed_mps = std::abs(error) > max_turn ? 0.4 : 1.0;
+    position_m += speed_mps * dt_s * Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad));
+  }
+};
+
+// Closest approach to the VIP at the origin of a ToyBoat at rest at (-1.9, -1.9) facing east, steered to
+// (-2, 0) for 60 s, and its final distance from that goal; with or without the turning model.
+std::pair<double, double> come_about_past_the_vip(bool turning_model) {
+  CollisionAvoiderParams params;
+  params.turn_radius_m = turning_model ? 2.5 : 0.0;
+  CollisionAvoider avoider(params);
+  KeepOut vip{{0.0, 0.0}, 1.5, {0.0, 0.0}};
+  vip.settle_radius_m = 1.5;  // the VIP is avoided while settling too
+  const Eigen::Vector2d goal(-2.0, 0.0);
+  ToyBoat boat{{-1.9, -1.9}};
+  double closest = boat.position_m.norm();
+  for (int k = 0; k < 600; ++k) {
+    const std::optional<OwnMotion> motion =
+        turning_model ? std::optional<OwnMotion>(OwnMotion{boat.heading_rad, boat.speed_mps}) : std::nullopt;
+    boat.step(avoider.steer(k * 0.1, boat.position_m, goal, {vip}, motion).target_m, 0.1);
+    closest = std::min(closest, boat.position_m.norm());
+  }
+  return {closest, (boat.position_m - goal).norm()};
+}
+
+// Tests the turning model on the collision that made it (docs/PAPER.md, "Why the boat protectors collide"):
+// a boat facing away from a goal beside the VIP comes about on a circle that sweeps across the VIP. Straight
+// lines see a clear path and let it pass within a metre; the turning model keeps it clear (it comes about
+// the long way, round the VIP) and still arrives.
+TEST(CollisionAvoider, TurningModelKeepsABoatComingAboutClearOfTheVip) {
+  const auto [straight_closest, straight_left] = come_about_past_the_vip(false);
+  EXPECT_LT(straight_closest, 1.0) << "the straight-line model should miss the sweep";
+  const auto [turning_closest, turning_left] = come_about_past_the_vip(true);
+  EXPECT_GE(turning_closest, 1.2);
+  EXPECT_LT(turning_left, 1.0);
+}
+
+// Tests that a boat with no turn left that keeps it clear stops rather than turn into the VIP.
+TEST(CollisionAvoider, TurningModelStopsWhenNoTurnIsSafe) {
+  CollisionAvoiderParams params;
+  params.turn_radius_m = 2.5;
+  CollisionAvoider avoider(params);
+  // Heading east at 1 m/s, the VIP 1.9 m ahead: every turn on a 2.5 m circle passes within 1.5 m of it.
+  const KeepOut vip{{1.9, 0.0}, 1.5, {0.0, 0.0}};
+  const SteerDecision d = avoider.steer(0.0, {0.0, 0.0}, {4.0, 0.0}, {vip}, OwnMotion{0.0, 1.0});
+  EXPECT_TRUE(d.detour);
+  EXPECT_EQ(d.target_m, Eigen::Vector2d(0.0, 0.0));
 }
 
 }  // namespace

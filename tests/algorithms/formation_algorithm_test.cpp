@@ -95,6 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", with(formation_args(), "tolerance", "x"), "tolerance"},
                       BadArgsCase{"line", with(formation_args(), "detect_from", "any"), "detect_from"},
                       BadArgsCase{"line", with(formation_args(), "idle", "wander"), "idle"},
+                      BadArgsCase{"line", with(formation_args(), "turn_radius", "-1"), "turn_radius"},
                       BadArgsCase{"line", with(formation_args(), "hysteresis", "-1"), "hysteresis"},
                       BadArgsCase{"line", formation_args("p0,p1,p0"), "protectors"},
                       BadArgsCase{"line", formation_args("p0,vip"), "protectors"},
