@@ -10,6 +10,21 @@
 namespace flotilla::kb {
 namespace {
 
+using InFlight = std::vector<std::pair<size_t, Record>>;  // (origin replica, record)
+
+// Final delivery: each replica gets every other replica's records in its own random order, some twice.
+void deliver_all(const std::vector<std::unique_ptr<KnowledgeBase>>& replicas, const InFlight& in_flight,
+                 std::mt19937_64& rng) {
+  for (size_t to = 0; to < replicas.size(); ++to) {
+    InFlight order = in_flight;
+    for (size_t i = 0; i < in_flight.size() / 4; ++i) order.push_back(in_flight[rng() % in_flight.size()]);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (const auto& [from, rec] : order) {
+      if (from != to) (void)replicas[to]->apply_remote(rec);
+    }
+  }
+}
+
 // Tests that three writers with random interleavings, duplicates and reordering converge to equal replicas.
 TEST(MergeProperty, ThreeWritersConvergeUnderAnyArrivalOrder) {
   constexpr int kTrials = 300;
@@ -32,15 +47,7 @@ TEST(MergeProperty, ThreeWritersConvergeUnderAnyArrivalOrder) {
       ASSERT_TRUE(replicas[who]->set(key, static_cast<int64_t>(rng() % 1000)).ok());
       for (Record& r : replicas[who]->collect_deltas()) in_flight.emplace_back(who, std::move(r));
     }
-    // Final delivery: each replica gets every other replica's records in its own random order, some twice.
-    for (size_t to = 0; to < 3; ++to) {
-      std::vector<std::pair<size_t, Record>> order = in_flight;
-      for (size_t i = 0; i < in_flight.size() / 4; ++i) order.push_back(in_flight[rng() % in_flight.size()]);
-      std::shuffle(order.begin(), order.end(), rng);
-      for (const auto& [from, rec] : order) {
-        if (from != to) (void)replicas[to]->apply_remote(rec);
-      }
-    }
+    deliver_all(replicas, in_flight, rng);
     for (const std::string& key : keys) {
       auto r0 = replicas[0]->get_record(key);
       for (size_t i = 1; i < 3; ++i) {
@@ -88,14 +95,7 @@ TEST(MergeProperty, DeletesInterleavedWithWritesConverge) {
       }
       for (Record& r : replicas[who]->collect_deltas()) in_flight.emplace_back(who, std::move(r));
     }
-    for (size_t to = 0; to < 3; ++to) {
-      std::vector<std::pair<size_t, Record>> order = in_flight;
-      for (size_t i = 0; i < in_flight.size() / 4; ++i) order.push_back(in_flight[rng() % in_flight.size()]);
-      std::shuffle(order.begin(), order.end(), rng);
-      for (const auto& [from, rec] : order) {
-        if (from != to) (void)replicas[to]->apply_remote(rec);
-      }
-    }
+    deliver_all(replicas, in_flight, rng);
     const std::vector<Record> all0 = replicas[0]->all_records();
     for (size_t i = 1; i < 3; ++i) {
       ASSERT_EQ(all0, replicas[i]->all_records()) << "trial " << trial << " replica " << i;
