@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "kb/csv.h"
 #include "kb/value_text.h"
 
 namespace flotilla::daemon {
@@ -43,15 +44,11 @@ void Recorder::pose(double t_s, const std::optional<hal::Pose>& truth, const hal
 void Recorder::delta(double t_s, kb::GossipTransport::RecordEvent event, const kb::Record& record) {
   using E = kb::GossipTransport::RecordEvent;
   const char* direction = event == E::kSent ? "sent" : event == E::kApplied ? "applied" : "stale";
-  std::string value = kb::format_value(record.value);
-  // CSV quoting: values may hold commas and quotes.
-  std::string quoted = "\"";
-  for (char c : value) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  quoted += '"';
+  const std::string value = csv_cell(kb::format_value(record.value));
   std::lock_guard<std::mutex> guard(deltas_mutex_);
-  std::fprintf(deltas_, "%.3f,%s,%s,%llu,%llu,%s\n", t_s, direction, record.key.c_str(),
+  std::fprintf(deltas_, "%.3f,%s,%s,%llu,%llu,%s\n", t_s, direction, csv_cell(record.key).c_str(),
                static_cast<unsigned long long>(record.version.clock),
-               static_cast<unsigned long long>(record.version.writer), quoted.c_str());
+               static_cast<unsigned long long>(record.version.writer), value.c_str());
 }
 
 void Recorder::flush() {

@@ -3,6 +3,7 @@
 add_library(flotilla_kb STATIC
   value.cpp
   value_text.cpp
+  csv.cpp
   knowledge_base.cpp
   codec.cpp
   snapshot.cpp

@@ -4,6 +4,11 @@ flotilla_add_test(verify_campaign_test
   SOURCES campaign_files_test.cpp campaign_decision_test.cpp resume_check_test.cpp
   LIBS flotilla_campaign)
 
+flotilla_add_test(verify_campaign_statsmodels_test
+  SOURCES attribute_statsmodels_test.cpp ../verify_stats/python_runner.cpp
+  LIBS flotilla_campaign)
+target_compile_definitions(verify_campaign_statsmodels_test PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 flotilla_add_test(verify_campaign_e2e_test
   SOURCES campaign_e2e_test.cpp
   LIBS flotilla_campaign)

@@ -228,7 +228,7 @@ TEST(Attribution, RecoversAKnownEffect) {
   EXPECT_GT(a.in_sample_auc, 0.75);
   ASSERT_TRUE(a.cv_auc.has_value());
   EXPECT_GT(*a.cv_auc, 0.7);
-  EXPECT_NE(attribution_csv(a).find("term,beta,se,z,p\n"), std::string::npos);
+  EXPECT_NE(attribution_csv(a).find("term,beta,se,z,p,ci_low,ci_high\n"), std::string::npos);
 }
 
 // A campaign whose failures depend on x only (log-odds 4x - 1), with `noise` further pure-noise inputs.
@@ -250,6 +250,28 @@ TrialTable effect_of_x(uint64_t trials, size_t noise) {
     t.rows.push_back(r);
   }
   return t;
+}
+
+// Tests that with fewer trials than second-order terms the message offers --main-effects, and that the
+// main-effects model (const + one term per input, no squares or products) then fits; `*` follows --threshold.
+TEST(Attribution, FewTrialsOfferMainEffects) {
+  const TrialTable t = effect_of_x(12, 3);  // 4 inputs: 15 second-order terms, 5 main-effect ones
+  AttributionResult r;
+  Status s = attribute_failures(t, AttributionOptions{}, r);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("12 trials are too few for the 15 terms"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("--main-effects, 5 terms"), std::string::npos) << s.message();
+  AttributionOptions mains;
+  mains.main_effects = true;
+  mains.full = true;
+  mains.threshold = 1e-300;  // nothing is that significant: no term may carry a star
+  ASSERT_TRUE(attribute_failures(t, mains, r).ok());
+  EXPECT_EQ(r.fit.names, (std::vector<std::string>{"const", "x", "n0", "n1", "n2"}));
+  EXPECT_EQ(r.df_model, 4u);
+  EXPECT_EQ(r.df_resid, 7u);
+  const std::string text = attribution_text(r);
+  EXPECT_EQ(text.find(" *\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("* p < 1e-300"), std::string::npos) << text;
 }
 
 // Tests --inputs: only the named columns enter the model; an unknown name is refused naming it.
@@ -292,6 +314,32 @@ TEST(ProgressLine, DurationsRoundBeforeSplitting) {
   EXPECT_EQ(format_duration(3599.7), "1h00m");
   EXPECT_EQ(format_duration(3600 + 59 * 60 + 50), "2h00m");
   EXPECT_EQ(format_duration(-3), "0s");
+}
+
+// Tests the progress line: N of the total with a percentage, rate, estimate with interval and ETA, and that
+// it fits a narrow terminal by leaving parts out rather than wrapping.
+TEST(ProgressLine, ShowsTheTotalAndFitsTheWidth) {
+  CampaignRule rule;
+  rule.rule = FixedCountRule{100};
+  rule.max_trials = 100;
+  CampaignTracker t(rule);
+  for (uint64_t i = 0; i < 40; ++i) t.add(i, i % 10 == 0 ? TrialOutcome::kFailure : TrialOutcome::kSuccess);
+  CampaignProgress p;
+  p.state = t.state();
+  p.rows = 40;
+  p.trials_run = 40;
+  p.running = 2;
+  p.elapsed_s = 10;
+  const std::string wide = format_progress(p, rule);
+  EXPECT_TRUE(wide.starts_with("trials 40/100 40% 4.00/s p=0.1 CP[0.02")) << wide;  // CP [0.028, 0.237]
+  EXPECT_NE(wide.find(",0.23"), std::string::npos) << wide;
+  EXPECT_NE(wide.find("ETA 15s (prefix 40, 2 running, 0 errors)"), std::string::npos) << wide;
+  for (size_t width : {size_t{80}, size_t{60}, size_t{40}, size_t{20}}) {
+    const std::string line = format_progress(p, rule, width);
+    EXPECT_LE(line.size(), width) << line;
+    EXPECT_TRUE(line.starts_with("trials 40/100")) << line;
+  }
+  EXPECT_NE(format_progress(p, rule, 40).find("ETA 15s"), std::string::npos);
 }
 
 // Tests that attribution refuses a campaign with a single outcome class.

@@ -17,7 +17,8 @@
 #include <sstream>
 #include <thread>
 
-#include "verify/campaign/flat_json.h"
+#include <nlohmann/json.hpp>
+
 #include "verify/campaign/trial_record.h"
 
 namespace flotilla::verify {
@@ -47,6 +48,14 @@ int run(const std::vector<std::string>& args, std::string* log = nullptr) {
     *log = ss.str();
   }
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// The JSON file at `path` (a summary.json); null when it is missing or not JSON.
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream f(path);
+  auto j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+  EXPECT_FALSE(j.is_discarded()) << path;
+  return j.is_discarded() ? nlohmann::json() : j;
 }
 
 // trial -> its whole trials.csv row but wall_s: what must agree between runs (trials are deterministic:
@@ -89,11 +98,9 @@ TEST(CampaignE2e, JobsAndShardsDoNotChangeResults) {
   EXPECT_EQ(results(s0).size(), 3u);
   ASSERT_EQ(run({"merge", merged, s0, s1}, &log), 0) << log;
   EXPECT_EQ(results(merged), r1);
-  std::map<std::string, FlatJsonValue> a, b;
-  ASSERT_TRUE(read_flat_json(one + "/summary.json", a).ok());
-  ASSERT_TRUE(read_flat_json(merged + "/summary.json", b).ok());
+  const nlohmann::json a = read_json(one + "/summary.json"), b = read_json(merged + "/summary.json");
   for (const char* k : {"estimate", "clopper_pearson", "wilson", "trials", "failures", "decision"})
-    EXPECT_EQ(a[k].raw, b[k].raw) << k;
+    EXPECT_EQ(a.at(k), b.at(k)) << k;
 }
 
 // Tests that a row torn in the middle (as a kill during the write leaves it) is dropped and re-run, so every
@@ -176,6 +183,8 @@ TEST(CampaignE2e, ReportComparesTheReRunWithTheTrialsRow) {
       md.find("re-run for this figure: failure, digest `" + first->digest + "`, the same as in trials.csv"),
       std::string::npos)
       << md;
+  EXPECT_EQ(md.find(FLOTILLA_SOURCE_DIR), std::string::npos) << "no absolute paths in the report:\n" << md;
+  EXPECT_EQ(md.find(dir), std::string::npos) << "no absolute paths in the report:\n" << md;
   // A row whose digest the re-run does not give (as a non-deterministic build would leave it).
   std::string csv = file_text(dir + "/trials.csv");
   csv.replace(csv.find(first->digest), first->digest.size(), std::string(32, '0'));
@@ -319,14 +328,13 @@ TEST(CampaignE2e, ImportanceSamplingWeighsTrialsDrawnFromAFittedProposal) {
   }
   EXPECT_EQ(weights_not_one, t.rows.size()) << "every input is drawn from the proposal";
   EXPECT_GT(failures, 20u) << "the proposal should draw failures far more often than the scenario's ~3 %";
-  std::map<std::string, FlatJsonValue> summary;
-  ASSERT_TRUE(read_flat_json(fitted + "/summary.json", summary).ok());
-  EXPECT_EQ(summary["method"].raw, "\"importance\"");
-  const double estimate = std::stod(summary["estimate"].raw);
+  const nlohmann::json summary = read_json(fitted + "/summary.json");
+  EXPECT_EQ(summary.at("method"), "importance");
+  const double estimate = summary.at("estimate").get<double>();
   EXPECT_NEAR(estimate, weighted / 200.0, 1e-12);
   EXPECT_GT(estimate, 0.01);  // about 0.028 by the geometry (see the scenario's comment)
   EXPECT_LT(estimate, 0.07);
-  EXPECT_GT(std::stod(summary["effective_sample_size"].raw), 10.0);
+  EXPECT_GT(summary.at("effective_sample_size").get<double>(), 10.0);
   EXPECT_EQ(summary.count("clopper_pearson"), 0u) << "an unweighted interval says nothing here";
 
   ASSERT_EQ(run({"verify", scenario, "--out", given, "--method", "importance", "--proposal", proposal,

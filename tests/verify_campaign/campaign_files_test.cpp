@@ -8,9 +8,10 @@
 #include <limits>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "verify/campaign/campaign_params.h"
 #include "verify/campaign/campaign_summary.h"
-#include "verify/campaign/flat_json.h"
 #include "verify/campaign/shard_merge.h"
 #include "verify/campaign/trial_record.h"
 
@@ -69,6 +70,26 @@ TEST(TrialRecord, RoundTripsThroughCsv) {
   EXPECT_EQ(t.rows[1].failure, "collision");
   EXPECT_EQ(t.rows[0].failure, "");
   EXPECT_TRUE(std::isinf(t.rows[1].max_los_clearance_m));
+}
+
+// Tests that text cells holding commas, quotes and newlines (an error message, a categorical input) come back
+// unchanged: the cells are CSV-quoted (kb/csv.h); they used to be rewritten with ';' for ',' and newlines.
+TEST(TrialRecord, TextCellsWithCommasAndNewlinesRoundTrip) {
+  const std::string dir = temp_dir("quoted"), path = dir + "/trials.csv";
+  TrialRecord r = row(0, TrialOutcome::kError);
+  r.inputs[1].second = "arc,\"wide\"";
+  r.error = "vehicle p1: exit 2, stderr:\nbad config";
+  ASSERT_TRUE(write_trials_csv(path, {"x", "mode"}, {r, row(1, TrialOutcome::kSuccess)}).ok());
+  TrialTable t;
+  ASSERT_TRUE(read_trials_csv(path, t).ok());
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0].inputs[1].second, r.inputs[1].second);
+  EXPECT_EQ(t.rows[0].error, r.error);
+  EXPECT_EQ(t.rows[1].trial, 1u);
+  std::ofstream(path, std::ios::app) << "2,7,1.5,\"a\nb";  // torn inside a quoted cell
+  ASSERT_TRUE(read_trials_csv(path, t).ok());
+  EXPECT_TRUE(t.torn_tail);
+  EXPECT_EQ(t.rows.size(), 2u);
 }
 
 // Tests that a last line cut short by a kill is ignored, and that the appender truncates it before appending.
@@ -193,6 +214,52 @@ TEST(CampaignParams, MismatchNamesTheField) {
   EXPECT_TRUE(check_same_campaign(dir, back, other, true).ok());
 }
 
+// Tests that text which needs escaping (quotes, CR, tab, non-ASCII) comes back from campaign.json unchanged,
+// and that the file is JSON a standard parser reads.
+TEST(CampaignParams, EscapedTextRoundTrips) {
+  const std::string dir = temp_dir("params-escape");
+  CampaignParams p;
+  p.scenario_path = "/x/caf\xc3\xa9 \"s\".conf";
+  p.scenario_hash = "00ff";
+  p.sets = {"a=line1\r\nline2", "b=\ttab\\"};
+  p.rule = "fixed 10";
+  p.inputs = {"x"};
+  ASSERT_TRUE(write_campaign_params(dir, p).ok());
+  CampaignParams back;
+  bool found = false;
+  ASSERT_TRUE(read_campaign_params(dir, back, found).ok());
+  EXPECT_EQ(back.scenario_path, p.scenario_path);
+  EXPECT_EQ(back.sets, p.sets);
+  std::ifstream f(dir + "/campaign.json");
+  EXPECT_FALSE(nlohmann::json::parse(f, nullptr, false).is_discarded());
+}
+
+// Tests that a campaign.json that is not valid JSON, or holds a field of the wrong type, is refused with a
+// message naming the file (the hand-written reader it replaced accepted `tru` and trailing commas).
+TEST(CampaignParams, MalformedFileIsRefused) {
+  const std::string dir = temp_dir("params-bad");
+  const std::string good =
+      R"({"scenario": "/s.conf", "scenario_hash": "0", "sets": [], "seed": 1, "rule": "r", "shard": "0/1", )"
+      R"("inputs": []})";
+  const std::pair<std::string, std::string> cases[] = {
+      {R"({"scenario": tru})", "not a JSON object"},
+      {good.substr(0, good.size() - 1) + ",}", "not a JSON object"},
+      {R"({"scenario": "/s.conf"})", "missing \"scenario_hash\""},
+      {std::string(good).replace(good.find("\"seed\": 1"), 9, "\"seed\": -1"), "\"seed\" is not"},
+      {std::string(good).replace(good.find("\"sets\": []"), 10, "\"sets\": [1]"), "\"sets\" holds"},
+  };
+  CampaignParams back;
+  bool found = false;
+  std::ofstream(dir + "/campaign.json") << good;
+  ASSERT_TRUE(read_campaign_params(dir, back, found).ok());
+  for (const auto& [text, why] : cases) {
+    std::ofstream(dir + "/campaign.json") << text;
+    Status s = read_campaign_params(dir, back, found);
+    ASSERT_FALSE(s.ok()) << text;
+    EXPECT_NE(s.message().find("campaign.json: " + why), std::string::npos) << s.message();
+  }
+}
+
 // Tests that a bad --shard is refused and a good one selects index % N == I.
 TEST(CampaignParams, ShardParsing) {
   Shard s;
@@ -216,18 +283,18 @@ TEST(CampaignSummary, HasTheDocumentedFields) {
   RunFigures run;
   run.rows = 4;
   run.trials_per_s = 2.5;
-  std::map<std::string, FlatJsonValue> m;
-  ASSERT_TRUE(parse_flat_json(campaign_summary_json(p, t.state(), rule, run), "summary", m).ok());
+  const auto m = nlohmann::json::parse(campaign_summary_json(p, t.state(), rule, run), nullptr, false);
+  ASSERT_TRUE(m.is_object());
   for (const char* k : {"estimate", "clopper_pearson", "wilson", "trials", "failures", "errors", "rule",
                         "decision", "trials_per_s"}) {
-    EXPECT_TRUE(m.count(k)) << k;
+    EXPECT_TRUE(m.contains(k)) << k;
   }
-  EXPECT_DOUBLE_EQ(m["estimate"].number(), 0.25);
-  EXPECT_EQ(m["decision"].text, "fixed count reached");
-  EXPECT_EQ(m["decided"].text, "true");
-  ASSERT_EQ(m["clopper_pearson"].items.size(), 2u);
-  EXPECT_LT(std::strtod(m["clopper_pearson"].items[0].c_str(), nullptr), 0.25);
-  EXPECT_DOUBLE_EQ(m["trials_per_s"].number(), 2.5);
+  EXPECT_DOUBLE_EQ(m.at("estimate").get<double>(), 0.25);
+  EXPECT_EQ(m.at("decision"), "fixed count reached");
+  EXPECT_EQ(m.at("decided"), true);
+  ASSERT_EQ(m.at("clopper_pearson").size(), 2u);
+  EXPECT_LT(m.at("clopper_pearson")[0].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(m.at("trials_per_s").get<double>(), 2.5);
 }
 
 // Tests that a rule description parses back to a rule with the same description.

@@ -77,3 +77,24 @@ TEST(NormalQuantile, InvertsCdfInTail) {
 
 }  // namespace
 }  // namespace flotilla::verify
+
+namespace flotilla::verify {
+namespace {
+
+// Reference values from SciPy 1.10.1: scipy.special.gammaincc(a, x) and scipy.stats.chi2.sf(x, k).
+TEST(RegularizedUpperGamma, MatchesScipy) {
+  const double cases[][3] = {{0.5, 0.1, 0.6547208460185768}, {1, 3.0, 0.04978706836786395},
+                             {2.5, 2.0, 0.5494159513527802}, {10, 25.0, 0.0002214766382487835},
+                             {50, 40.0, 0.9296649333406051}, {3, 0.01, 0.9999998345783472}};
+  for (const auto& c : cases) EXPECT_NEAR(regularized_upper_gamma(c[0], c[1]) / c[2], 1.0, 1e-12) << c[0];
+  const double chi[][3] = {{3.84, 1, 0.05004352124870519},
+                           {20.0, 5, 0.0012497305630313773},
+                           {100.0, 30, 1.8568023365102314e-09},
+                           {0.5, 2, 0.7788007830714049}};
+  for (const auto& c : chi) EXPECT_NEAR(chi_square_upper_tail(c[0], c[1]) / c[2], 1.0, 1e-10) << c[0];
+  EXPECT_EQ(regularized_upper_gamma(2, 0), 1.0);
+  EXPECT_TRUE(std::isnan(regularized_upper_gamma(0, 1)));
+}
+
+}  // namespace
+}  // namespace flotilla::verify

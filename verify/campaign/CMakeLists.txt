@@ -2,6 +2,7 @@
 # the Markdown report with its figures.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(flotilla_campaign STATIC
+  atomic_write.cpp
   attribution.cpp
   campaign_params.cpp
   campaign_report.cpp
@@ -13,7 +14,6 @@ add_library(flotilla_campaign STATIC
   chart_png.cpp
   cross_entropy_stage.cpp
   danger_score.cpp
-  flat_json.cpp
   progress_line.cpp
   shard_merge.cpp
   trial_record.cpp

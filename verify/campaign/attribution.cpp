@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "kb/csv.h"
 #include "verify/stats/cross_validation.h"
 #include "verify/stats/roc_auc.h"
+#include "verify/stats/special_functions.h"
 
 namespace flotilla::verify {
 namespace {
@@ -70,8 +72,20 @@ Status attribute_failures(const TrialTable& table, const AttributionOptions& opt
   if (out.failures == 0 || out.failures == out.rows)
     return Status::error("attribution needs both outcomes: " + std::to_string(out.failures) +
                          " failures in " + std::to_string(out.rows) + " trials");
-  auto design = build_design_matrix(columns);
+  DesignOptions design_options;
+  design_options.squares = design_options.products = !options.main_effects;
+  auto design = build_design_matrix(columns, design_options);
   if (!design.ok()) return Status::error(design.error());
+  if (const size_t terms = design.value().terms.size(); terms > out.rows && !options.main_effects) {
+    const auto& all = design.value().terms;
+    const auto mains = std::count_if(all.begin(), all.end(), [](const DesignTerm& t) {
+      return t.kind != TermKind::kSquare && t.kind != TermKind::kProduct;
+    });
+    return Status::error(std::to_string(out.rows) + " trials are too few for the " + std::to_string(terms) +
+                         " terms of the second-order model: run more trials, or fit main effects only "
+                         "(--main-effects, " +
+                         std::to_string(mains) + " terms)");
+  }
   if (options.full) {
     auto fit = fit_logistic_regression(design.value(), y);
     if (!fit.ok()) return Status::error(fit.error());
@@ -84,6 +98,15 @@ Status attribute_failures(const TrialTable& table, const AttributionOptions& opt
     out.fit = el.value().fit;
     out.removed = el.value().removed;
   }
+  out.threshold = options.threshold;
+  const double rate = static_cast<double>(out.failures) / static_cast<double>(out.rows);
+  out.ll_null = static_cast<double>(out.rows) * (rate * std::log(rate) + (1 - rate) * std::log1p(-rate));
+  out.df_model = out.fit.names.size() - 1;
+  out.df_resid = out.rows - out.fit.names.size();
+  out.pseudo_r2 = 1 - out.fit.log_likelihood / out.ll_null;
+  out.llr = 2 * (out.fit.log_likelihood - out.ll_null);
+  out.llr_p_value =
+      out.df_model > 0 ? chi_square_upper_tail(out.llr, static_cast<double>(out.df_model)) : 1.0;
   const Eigen::VectorXd p = predict_probabilities(out.design.x, out.fit.coefficients);
   std::vector<double> in_sample(p.data(), p.data() + p.size());
   if (auto auc = roc_auc(in_sample, out.labels); auc.ok()) out.in_sample_auc = auc.value();
@@ -109,31 +132,53 @@ Status attribute_failures(const TrialTable& table, const AttributionOptions& opt
 }
 
 std::string attribution_csv(const AttributionResult& r) {
-  std::string o = "term,beta,se,z,p\n";
+  std::string o = "term,beta,se,z,p,ci_low,ci_high\n";
   for (size_t i = 0; i < r.fit.names.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    o += r.fit.names[i] + "," + g(r.fit.coefficients(k)) + "," + g(r.fit.standard_errors(k)) + "," +
-         g(r.fit.z_values(k)) + "," + g(r.fit.p_values(k)) + "\n";
+    const double beta = r.fit.coefficients(k), se = r.fit.standard_errors(k);
+    o += csv_cell(r.fit.names[i]) + "," + g(beta) + "," + g(se) + "," + g(r.fit.z_values(k)) + "," +
+         g(r.fit.p_values(k)) + "," + g(beta - kWald95 * se) + "," + g(beta + kWald95 * se) + "\n";
   }
   return o;
 }
 
+std::string attribution_scaling_csv(const AttributionResult& r) {
+  std::string o = "input,mean,sd\n";
+  for (const Standardization& s : r.design.scaling)
+    o += csv_cell(s.input) + "," + g(s.mean) + "," + g(s.standard_deviation) + "\n";
+  return o;
+}
+
 std::string attribution_text(const AttributionResult& r) {
-  char line[200];
+  char line[240];
   std::string o;
-  std::snprintf(line, sizeof(line), "%-28s %11s %10s %8s %10s\n", "term", "beta", "se", "z", "p");
+  const char* method = r.fit.method == FitMethod::kFirth ? "Firth penalized ML" : "MLE";
+  std::snprintf(line, sizeof(line),
+                "Logit of failure: %s, %s after %d iterations\n"
+                "No. observations: %-10zu Df model: %-6zu Df residuals: %zu\n"
+                "Log-likelihood:   %-10.4f LL-null:  %-10.4f Pseudo R-squ.: %.4f\n"
+                "LLR p-value:      %.4g\n",
+                method, r.fit.converged ? "converged" : "NOT converged", r.fit.iterations, r.rows, r.df_model,
+                r.df_resid, r.fit.log_likelihood, r.ll_null, r.pseudo_r2, r.llr_p_value);
+  o += line;
+  std::snprintf(line, sizeof(line), "%-28s %11s %10s %8s %10s %10s %10s\n", "term", "beta", "se", "z", "p",
+                "[0.025", "0.975]");
   o += line;
   for (size_t i = 0; i < r.fit.names.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    std::snprintf(line, sizeof(line), "%-28s %11.4f %10.4f %8.3f %10.3g%s\n", r.fit.names[i].c_str(),
-                  r.fit.coefficients(k), r.fit.standard_errors(k), r.fit.z_values(k), r.fit.p_values(k),
-                  r.fit.p_values(k) < 0.05 ? " *" : "");
+    const double beta = r.fit.coefficients(k), se = r.fit.standard_errors(k);
+    std::snprintf(line, sizeof(line), "%-28s %11.4f %10.4f %8.3f %10.3g %10.4f %10.4f%s\n",
+                  r.fit.names[i].c_str(), beta, se, r.fit.z_values(k), r.fit.p_values(k), beta - kWald95 * se,
+                  beta + kWald95 * se, r.fit.p_values(k) < r.threshold ? " *" : "");
     o += line;
   }
+  o += "* p < " + g(r.threshold) + "\n";
   std::snprintf(line, sizeof(line), "trials=%zu failures=%zu in_sample_auc=%.4f", r.rows, r.failures,
                 r.in_sample_auc);
   o += line;
   o += r.cv_auc ? " cv_auc=" + g(*r.cv_auc) + "\n" : " cv_auc=n/a (" + r.cv_error + ")\n";
+  for (const Standardization& s : r.design.scaling)
+    o += "scaling " + s.input + ": mean=" + g(s.mean) + " sd=" + g(s.standard_deviation) + "\n";
   for (const auto& step : r.removed) o += "removed " + step.term + " (p=" + g(step.p_value) + ")\n";
   for (const auto& d : r.design.dropped_inputs) o += "dropped input " + d + "\n";
   if (r.fit.method == FitMethod::kFirth || r.fit.separation_detected) {

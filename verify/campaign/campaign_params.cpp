@@ -4,10 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
-#include "verify/campaign/flat_json.h"
+#include <nlohmann/json.hpp>
+
+#include "verify/campaign/atomic_write.h"
 
 namespace flotilla::verify {
 namespace {
@@ -60,36 +61,54 @@ Status describe_scenario(const std::string& path, const std::vector<std::string>
 }
 
 std::string campaign_params_json(const CampaignParams& p) {
-  FlatJsonWriter w;
-  w.add("format", 1ull);
-  w.add("scenario", p.scenario_path);
-  w.add("scenario_hash", p.scenario_hash);
-  w.add("sets", p.sets);
-  w.add("seed", static_cast<unsigned long long>(p.seed));
-  w.add("rule", p.rule);
-  w.add("shard", p.shard);
-  w.add("inputs", p.inputs);
-  if (!p.proposal.empty()) w.add("proposal", p.proposal);
-  return w.text();
+  nlohmann::ordered_json j;
+  j["format"] = 1;
+  j["scenario"] = p.scenario_path;
+  j["scenario_hash"] = p.scenario_hash;
+  j["sets"] = p.sets;
+  j["seed"] = p.seed;
+  j["rule"] = p.rule;
+  j["shard"] = p.shard;
+  j["inputs"] = p.inputs;
+  if (!p.proposal.empty()) j["proposal"] = p.proposal;
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 Status read_campaign_params(const std::string& dir, CampaignParams& out, bool& found) {
   const std::string path = dir + "/campaign.json";
   found = std::filesystem::exists(path);
   if (!found) return Status();
-  std::map<std::string, FlatJsonValue> m;
-  if (Status s = read_flat_json(path, m); !s.ok()) return s;
-  for (const char* k : {"scenario", "scenario_hash", "sets", "seed", "rule", "shard", "inputs"}) {
-    if (!m.count(k)) return Status::error(path + ": missing \"" + k + "\"");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return Status::error(path + ": cannot read");
+  const auto j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) return Status::error(path + ": not a JSON object");
+  auto string_field = [&](const char* key, std::string& into) -> Status {
+    if (!j.contains(key)) return Status::error(path + ": missing \"" + key + "\"");
+    if (!j[key].is_string()) return Status::error(path + ": \"" + key + "\" is not a string");
+    into = j[key].get<std::string>();
+    return Status();
+  };
+  auto list_field = [&](const char* key, std::vector<std::string>& into, bool optional) -> Status {
+    into.clear();
+    if (!j.contains(key)) return optional ? Status() : Status::error(path + ": missing \"" + key + "\"");
+    if (!j[key].is_array()) return Status::error(path + ": \"" + key + "\" is not a list of strings");
+    for (const auto& item : j[key]) {
+      if (!item.is_string())
+        return Status::error(path + ": \"" + key + "\" holds a value that is not a string");
+      into.push_back(item.get<std::string>());
+    }
+    return Status();
+  };
+  for (Status s :
+       {string_field("scenario", out.scenario_path), string_field("scenario_hash", out.scenario_hash),
+        string_field("rule", out.rule), string_field("shard", out.shard), list_field("sets", out.sets, false),
+        list_field("inputs", out.inputs, false), list_field("proposal", out.proposal, true)}) {
+    if (!s.ok()) return s;
   }
-  out.scenario_path = m["scenario"].text;
-  out.scenario_hash = m["scenario_hash"].text;
-  out.sets = m["sets"].items;
-  out.seed = std::strtoull(m["seed"].text.c_str(), nullptr, 10);
-  out.rule = m["rule"].text;
-  out.shard = m["shard"].text;
-  out.inputs = m["inputs"].items;
-  out.proposal = m.count("proposal") ? m["proposal"].items : std::vector<std::string>{};
+  if (!j.contains("seed")) return Status::error(path + ": missing \"seed\"");
+  if (!j["seed"].is_number_unsigned())
+    return Status::error(path + ": \"seed\" is not a non-negative integer");
+  out.seed = j["seed"].get<uint64_t>();
   return Status();
 }
 
@@ -115,14 +134,7 @@ Status check_same_campaign(const std::string& dir, const CampaignParams& existin
 }
 
 Status write_campaign_params(const std::string& dir, const CampaignParams& p) {
-  const std::string path = dir + "/campaign.json", tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << campaign_params_json(p);
-    if (!f) return Status::error(tmp + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return Status::error(path + ": cannot replace");
-  return Status();
+  return write_file_atomically(dir + "/campaign.json", campaign_params_json(p));
 }
 
 }  // namespace flotilla::verify

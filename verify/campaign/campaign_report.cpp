@@ -20,6 +20,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A path as the report shows it: relative to the directory flotilla runs in (what one types there), so a
+// report does not carry the machine's absolute paths; absolute only when it has no relative form.
+std::string shown_path(const std::string& path) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(path, fs::current_path(ec), ec);
+  return ec || rel.empty() ? path : rel.string();
+}
+
+// A shell word for a --set override in a command line the reader may paste.
+std::string shell_word(const std::string& text) {
+  if (text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.,=+-/:") ==
+      std::string::npos)
+    return text;
+  std::string out = "'";
+  for (char ch : text) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
 std::string f4(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.4f", v);
@@ -223,8 +241,8 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
 
   for (const Campaign& c : campaigns) {
     o += "\n## " + c.name + "\n\n";
-    o += "Scenario `" + c.params.scenario_path + "`, seed " + std::to_string(c.params.seed) + ", rule `" +
-         c.params.rule + "`" +
+    o += "Scenario `" + shown_path(c.params.scenario_path) + "`, seed " + std::to_string(c.params.seed) +
+         ", rule `" + c.params.rule + "`" +
          (c.params.sets.empty() ? "" : ", " + std::to_string(c.params.sets.size()) + " --set overrides") +
          ".\n\n";
     if (c.rule.importance) {
@@ -289,10 +307,12 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
       Rerun rerun;
       if (Status s = plot_trial(c, first->trial, options.flotillad, run_dir, (base / png).string(), rerun);
           s.ok()) {
+        std::string sets;
+        for (const std::string& set : c.params.sets) sets += " --set " + shell_word(set);
         o += "First failing trial " + std::to_string(first->trial) + " (`flotilla sil " +
-             c.params.scenario_path + " --trial " + std::to_string(first->trial) + " --seed " +
-             std::to_string(c.params.seed) + "`), re-run for this figure: " + rerun.outcome + ", digest `" +
-             rerun.digest + "`";
+             shown_path(c.params.scenario_path) + sets + " --trial " + std::to_string(first->trial) +
+             " --seed " + std::to_string(c.params.seed) + "`), re-run for this figure: " + rerun.outcome +
+             ", digest `" + rerun.digest + "`";
         if (first->digest.empty()) {
           o += " (trials.csv has no digest to compare with: written by an older flotilla).";
         } else if (rerun.outcome == "failure" && rerun.digest == first->digest) {

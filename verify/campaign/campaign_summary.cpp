@@ -1,9 +1,8 @@
 #include "verify/campaign/campaign_summary.h"
 
-#include <cstdio>
-#include <fstream>
+#include <nlohmann/json.hpp>
 
-#include "verify/campaign/flat_json.h"
+#include "verify/campaign/atomic_write.h"
 
 namespace flotilla::verify {
 
@@ -22,51 +21,44 @@ std::string campaign_summary_json(const CampaignParams& params, const CampaignSt
                                   const CampaignRule& rule, const RunFigures& run) {
   const CampaignIntervals iv = campaign_intervals(state, rule.confidence);
   const bool shard = params.shard != "0/1";
-  FlatJsonWriter w;
-  w.add("scenario", params.scenario_path);
-  w.add("seed", static_cast<unsigned long long>(params.seed));
-  w.add("rule", params.rule);
-  w.add("shard", params.shard);
-  w.add("decision", shard ? std::string("shard: merge the shards to decide") : state.decision());
-  w.add("decided", !shard && state.done());
-  w.add("trials", static_cast<unsigned long long>(state.counted));
-  w.add("failures", static_cast<unsigned long long>(state.failures));
-  w.add("errors", static_cast<unsigned long long>(state.errors));
-  w.add("prefix_trials", static_cast<unsigned long long>(state.prefix_trials));
-  w.add("rows", static_cast<unsigned long long>(run.rows));
-  w.add("gaps", static_cast<unsigned long long>(run.gaps));
-  w.add("method", std::string(rule.importance ? "importance" : "crude"));
-  w.add("estimate", state.estimate());
-  w.add("confidence", rule.confidence);
+  nlohmann::ordered_json w;
+  w["scenario"] = params.scenario_path;
+  w["seed"] = params.seed;
+  w["rule"] = params.rule;
+  w["shard"] = params.shard;
+  w["decision"] = shard ? std::string("shard: merge the shards to decide") : state.decision();
+  w["decided"] = !shard && state.done();
+  w["trials"] = state.counted;
+  w["failures"] = state.failures;
+  w["errors"] = state.errors;
+  w["prefix_trials"] = state.prefix_trials;
+  w["rows"] = run.rows;
+  w["gaps"] = run.gaps;
+  w["method"] = std::string(rule.importance ? "importance" : "crude");
+  w["estimate"] = state.estimate();
+  w["confidence"] = rule.confidence;
   if (rule.importance) {
     // Clopper-Pearson and Wilson count unweighted failures: they say nothing about a weighted estimate.
-    w.add("interval", std::vector<double>{iv.importance.lower, iv.importance.upper});
-    w.add("standard_error", state.weighted.standard_error());
-    w.add("relative_error", state.weighted.relative_error(rule.confidence));
-    w.add("effective_sample_size", state.weighted.effective_sample_size());
-    w.add("failure_effective_sample_size", state.weighted.failure_effective_sample_size());
+    w["interval"] = std::vector<double>{iv.importance.lower, iv.importance.upper};
+    w["standard_error"] = state.weighted.standard_error();
+    w["relative_error"] = state.weighted.relative_error(rule.confidence);
+    w["effective_sample_size"] = state.weighted.effective_sample_size();
+    w["failure_effective_sample_size"] = state.weighted.failure_effective_sample_size();
   } else {
-    w.add("clopper_pearson", std::vector<double>{iv.clopper_pearson.lower, iv.clopper_pearson.upper});
-    w.add("wilson", std::vector<double>{iv.wilson.lower, iv.wilson.upper});
+    w["clopper_pearson"] = std::vector<double>{iv.clopper_pearson.lower, iv.clopper_pearson.upper};
+    w["wilson"] = std::vector<double>{iv.wilson.lower, iv.wilson.upper};
   }
-  w.add("sprt_log_likelihood_ratio", state.check.log_likelihood_ratio);
-  w.add("trials_run", static_cast<unsigned long long>(run.trials_run));
-  w.add("wall_s", run.wall_s);
-  w.add("trials_per_s", run.trials_per_s);
-  w.add("overrun_fraction", run.overrun_fraction);
-  w.add("jobs", static_cast<unsigned long long>(run.jobs));
-  return w.text();
+  w["sprt_log_likelihood_ratio"] = state.check.log_likelihood_ratio;
+  w["trials_run"] = run.trials_run;
+  w["wall_s"] = run.wall_s;
+  w["trials_per_s"] = run.trials_per_s;
+  w["overrun_fraction"] = run.overrun_fraction;
+  w["jobs"] = run.jobs;
+  return w.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 Status write_campaign_summary(const std::string& dir, const std::string& json) {
-  const std::string path = dir + "/summary.json", tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << json;
-    if (!f) return Status::error(tmp + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return Status::error(path + ": cannot replace");
-  return Status();
+  return write_file_atomically(dir + "/summary.json", json);
 }
 
 }  // namespace flotilla::verify

@@ -23,9 +23,7 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
-std::optional<double> campaign_eta_s(const CampaignProgress& p, const CampaignRule& rule) {
-  if (p.trials_run == 0 || p.elapsed_s <= 0) return std::nullopt;
-  const double rate = static_cast<double>(p.trials_run) / p.elapsed_s;
+std::optional<double> campaign_target_trials(const CampaignProgress& p, const CampaignRule& rule) {
   const double done = static_cast<double>(p.state.prefix_trials);
   double target = static_cast<double>(rule.max_trials);
   const double phat = p.state.estimate();
@@ -52,23 +50,57 @@ std::optional<double> campaign_eta_s(const CampaignProgress& p, const CampaignRu
       target = std::min(target, done + std::max(0.0, (bound - llr) / drift));
     }
   }
-  return std::max(0.0, target - done) / rate;
+  return std::max(done, target);
 }
 
-std::string format_progress(const CampaignProgress& p, const CampaignRule& rule) {
-  char buf[256];
+std::optional<double> campaign_eta_s(const CampaignProgress& p, const CampaignRule& rule) {
+  if (p.trials_run == 0 || p.elapsed_s <= 0) return std::nullopt;
+  const auto target = campaign_target_trials(p, rule);
+  if (!target) return std::nullopt;
+  const double rate = static_cast<double>(p.trials_run) / p.elapsed_s;
+  return (*target - static_cast<double>(p.state.prefix_trials)) / rate;
+}
+
+std::string format_progress(const CampaignProgress& p, const CampaignRule& rule, size_t width) {
+  char buf[160];
+  const auto target = campaign_target_trials(p, rule);
   const auto eta = campaign_eta_s(p, rule);
-  const CampaignIntervals iv = campaign_intervals(p.state, rule.confidence);
-  const double rate = p.elapsed_s > 0 ? static_cast<double>(p.trials_run) / p.elapsed_s : 0;
-  const ProportionInterval& ci = iv.of_estimate(p.state);
-  std::snprintf(
-      buf, sizeof(buf), "trials %llu (prefix %llu, %u running, %llu errors) %.2f/s p=%.4g %s[%.4g,%.4g] %s",
-      static_cast<unsigned long long>(p.rows), static_cast<unsigned long long>(p.state.prefix_trials),
-      p.running, static_cast<unsigned long long>(p.state.errors), rate, p.state.estimate(),
-      p.state.importance ? "IS" : "CP", ci.lower, ci.upper,
-      p.state.done() ? p.state.decision().c_str()
-                     : ("ETA " + (eta ? format_duration(*eta) : std::string("?"))).c_str());
-  return buf;
+  const double done = static_cast<double>(p.state.prefix_trials);
+  // Count and share of the expected total ("~": the rule decides at an estimated count).
+  std::string count = "trials " + std::to_string(p.rows);
+  if (target && *target >= 1) {
+    const bool exact =
+        std::holds_alternative<FixedCountRule>(rule.rule) || *target >= static_cast<double>(rule.max_trials);
+    std::snprintf(buf, sizeof(buf), "/%s%.0f %.0f%%", exact ? "" : "~", *target,
+                  std::min(100.0, 100.0 * done / *target));
+    count += buf;
+  }
+  std::snprintf(buf, sizeof(buf), "%.2f/s",
+                p.elapsed_s > 0 ? static_cast<double>(p.trials_run) / p.elapsed_s : 0);
+  const std::string rate = buf;
+  std::snprintf(buf, sizeof(buf), "p=%.4g", p.state.estimate());
+  const std::string estimate = buf;
+  const CampaignIntervals intervals = campaign_intervals(p.state, rule.confidence);
+  const ProportionInterval& ci = intervals.of_estimate(p.state);
+  std::snprintf(buf, sizeof(buf), "%s[%.4g,%.4g]", p.state.importance ? "IS" : "CP", ci.lower, ci.upper);
+  const std::string interval = buf;
+  const std::string end =
+      p.state.done() ? p.state.decision() : "ETA " + (eta ? format_duration(*eta) : std::string("?"));
+  std::snprintf(buf, sizeof(buf), "(prefix %llu, %u running, %llu errors)",
+                static_cast<unsigned long long>(p.state.prefix_trials), p.running,
+                static_cast<unsigned long long>(p.state.errors));
+  const std::string detail = buf;
+  // Widest first; on a narrow terminal drop the detail, then the interval, then the rate, then cut.
+  const std::string candidates[] = {
+      count + " " + rate + " " + estimate + " " + interval + " " + end + " " + detail,
+      count + " " + rate + " " + estimate + " " + interval + " " + end,
+      count + " " + rate + " " + estimate + " " + end,
+      count + " " + estimate + " " + end,
+  };
+  for (const std::string& c : candidates) {
+    if (width == 0 || c.size() <= width) return c;
+  }
+  return candidates[3].substr(0, width);
 }
 
 }  // namespace flotilla::verify

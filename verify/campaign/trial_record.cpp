@@ -14,6 +14,9 @@
 #include <map>
 #include <sstream>
 
+#include "kb/csv.h"
+#include "verify/campaign/atomic_write.h"
+
 namespace flotilla::verify {
 namespace {
 
@@ -45,18 +48,6 @@ std::string weight_text(double w) {
   return buf;
 }
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> f;
-  size_t b = 0;
-  for (;;) {
-    size_t c = line.find(',', b);
-    f.push_back(line.substr(b, c == std::string::npos ? std::string::npos : c - b));
-    if (c == std::string::npos) break;
-    b = c + 1;
-  }
-  return f;
-}
-
 // The whole cell as a number in the writer's forms (%g text, "inf", "-inf", "nan"). from_chars, not strtod:
 // strtod stopped at an embedded NUL ("7\0junk" read as 7) and skipped leading spaces.
 bool parse_double(const std::string& t, double& v) {
@@ -70,14 +61,6 @@ bool parse_u64(const std::string& t, uint64_t& v) {
   if (t.empty() || t[0] < '0' || t[0] > '9') return false;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
   return ec == std::errc() && end == t.data() + t.size();
-}
-
-std::string clean(const std::string& t) {
-  std::string o = t;
-  for (char& c : o) {
-    if (c == ',' || c == '\n' || c == '\r') c = ';';
-  }
-  return o;
 }
 
 Status write_all(int fd, const std::string& text, const std::string& path) {
@@ -114,20 +97,20 @@ bool TrialRecord::same_result(const TrialRecord& o) const {
 std::string trials_csv_header(const std::vector<std::string>& input_names) {
   std::string h;
   for (const auto& n : kLeading) h += n + ",";
-  for (const auto& n : input_names) h += n + ",";
+  for (const auto& n : input_names) h += csv_cell(n) + ",";
   for (size_t i = 0; i < kTrailing.size(); ++i) h += kTrailing[i] + (i + 1 < kTrailing.size() ? "," : "");
   return h;
 }
 
 std::string format_trial_row(const TrialRecord& r) {
   std::string o = std::to_string(r.trial) + "," + std::to_string(r.seed) + ",";
-  for (const auto& [name, value] : r.inputs) o += clean(value) + ",";
+  for (const auto& [name, value] : r.inputs) o += csv_cell(value) + ",";
   o += std::string(to_string(r.outcome)) + ",";
-  o += (r.first_failure_s ? num(*r.first_failure_s) : "") + "," + clean(r.failure) + ",";
+  o += (r.first_failure_s ? num(*r.first_failure_s) : "") + "," + csv_cell(r.failure) + ",";
   o += num(r.exposed_s) + "," + num(r.covered_fraction) + "," + num(r.max_los_clearance_m) + "," +
        num(r.min_separation_m) + "," + num(r.longest_exposure_s) + "," + std::to_string(r.collisions) + "," +
-       clean(r.collision_pairs) + "," + weight_text(r.weight) + "," + clean(r.digest) + "," + num(r.wall_s) +
-       "," + clean(r.error);
+       csv_cell(r.collision_pairs) + "," + weight_text(r.weight) + "," + csv_cell(r.digest) + "," +
+       num(r.wall_s) + "," + csv_cell(r.error);
   return o;
 }
 
@@ -141,16 +124,17 @@ Status read_trials_csv(const std::string& path, TrialTable& out) {
   size_t pos = 0, line_no = 0;
   std::vector<std::string> header;
   std::map<std::string, size_t> column;  // output column name -> position
+  std::vector<std::string> f;
   while (pos < text.size()) {
-    const size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) {
+    size_t next = pos;
+    const CsvRecord read = read_csv_record(text, next, f);
+    if (read == CsvRecord::kTorn) {
       out.torn_tail = true;  // a write cut short by a kill: ignored, truncated by the appender
       break;
     }
-    const std::string line = text.substr(pos, nl - pos);
     ++line_no;
     const std::string where = path + ":" + std::to_string(line_no);
-    const std::vector<std::string> f = split_csv(line);
+    if (read == CsvRecord::kBadQuote) return Status::error(where + ": a stray double quote");
     if (line_no == 1) {
       // trial, seed, the inputs, then "outcome" and the output columns by name (older files lack some).
       const auto outcome = std::find(f.begin(), f.end(), "outcome");
@@ -226,7 +210,7 @@ Status read_trials_csv(const std::string& path, TrialTable& out) {
       out.rows.push_back(std::move(r));
       out.lines.push_back(line_no);
     }
-    pos = nl + 1;
+    pos = next;
     out.valid_bytes = pos;
   }
   return Status();
@@ -266,15 +250,7 @@ Status write_trials_csv(const std::string& path, const std::vector<std::string>&
   std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->trial < b->trial; });
   std::string text = trials_csv_header(input_names) + "\n";
   for (const TrialRecord* r : sorted) text += format_trial_row(*r) + "\n";
-  const std::string tmp = path + ".tmp";
-  {
-    UniqueFd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
-    if (!fd) return Status::error(tmp + ": cannot create: " + std::strerror(errno));
-    if (Status s = write_all(fd.get(), text, tmp); !s.ok()) return s;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    return Status::error(path + ": cannot replace: " + std::strerror(errno));
-  return Status();
+  return write_file_atomically(path, text);
 }
 
 }  // namespace flotilla::verify

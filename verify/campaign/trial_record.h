@@ -44,7 +44,7 @@ struct TrialRecord {
   std::string digest;                     ///< truth_digest() of the mission (empty: none, or an old file)
   double wall_s = 0;                      ///< wall time of the trial (not part of the result)
   uint64_t ticks = 0, overruns = 0;       ///< loop figures summed over vehicles (not in trials.csv)
-  std::string error;                      ///< why an error trial failed (commas and newlines replaced)
+  std::string error;                      ///< why an error trial failed (any text: kb/csv.h quotes it)
 
   /// True when everything but wall_s agrees (the same result, possibly from another run).
   bool same_result(const TrialRecord& other) const;

@@ -1,6 +1,7 @@
 #include "verify/cli/campaign_commands.h"
 
 #include <signal.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -12,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "verify/campaign/atomic_write.h"
 #include "verify/campaign/attribution.h"
 #include "verify/campaign/campaign_report.h"
 #include "verify/campaign/campaign_runner.h"
@@ -384,11 +386,15 @@ int run_verify_command(const std::vector<std::string>& args) {
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
   config.progress_period_s = tty ? 0.25 : 10.0;
   auto progress = [&](const CampaignProgress& p) {
-    const std::string line = format_progress(p, config.rule);
     if (tty) {
-      std::printf("\r%-118s%s", line.c_str(), p.final ? "\n" : "");
+      // One line redrawn in place, fitted to the terminal (a wider line would wrap and scroll): "\r", the
+      // line, then erase to the end of the line (ECMA-48 EL).
+      winsize ws{};
+      const size_t columns = ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 ? ws.ws_col : 80;
+      const std::string line = format_progress(p, config.rule, columns - 1);
+      std::printf("\r%s\x1b[K%s", line.c_str(), p.final ? "\n" : "");
     } else {
-      std::printf("%s\n", line.c_str());
+      std::printf("%s\n", format_progress(p, config.rule).c_str());
     }
     std::fflush(stdout);
   };
@@ -479,12 +485,16 @@ std::vector<std::string> scenario_attribute_inputs(const std::string& dir) {
 
 int run_attribute_command(const std::vector<std::string>& args) {
   constexpr const char* kUsage =
-      "usage: flotilla attribute DIR [--full] [--folds 5] [--seed S] [--threshold 0.05] [--inputs A,B,..]\n"
+      "usage: flotilla attribute DIR [--full] [--main-effects] [--folds 5] [--seed S] [--threshold 0.05]\n"
+      "                          [--inputs A,B,..]\n"
       "Logistic regression of failure on DIR/trials.csv's inputs (standardised, with squares and pairwise\n"
-      "products), backward elimination at --threshold unless --full, in-sample and stratified k-fold AUC.\n"
+      "products unless --main-effects), backward elimination at --threshold unless --full, in-sample and\n"
+      "stratified k-fold AUC, and a statsmodels-style summary (log-likelihood, LL-null, pseudo R^2, LLR\n"
+      "p-value, 95 % intervals; `*` marks p < --threshold).\n"
       "--inputs: only these columns (default: the scenario's attribute.inputs, else every input column).\n"
       "Says when the fit is not to be trusted (separation, overfitting, too few events per term).\n"
-      "Writes DIR/attribution.csv (term,beta,se,z,p). Exit codes: 0 fitted, 1 cannot fit, 2 usage.\n";
+      "Writes DIR/attribution.csv (term,beta,se,z,p,ci_low,ci_high) and DIR/attribution_scaling.csv\n"
+      "(input,mean,sd). Exit codes: 0 fitted, 1 cannot fit, 2 usage.\n";
   std::string dir;
   AttributionOptions options;
   bool inputs_given = false;
@@ -496,6 +506,8 @@ int run_attribute_command(const std::vector<std::string>& args) {
       return 0;
     } else if (a == "--full") {
       options.full = true;
+    } else if (a == "--main-effects") {
+      options.main_effects = true;
     } else if ((a == "--folds" || a == "--seed") && i + 1 < args.size()) {
       if (!parse_u64(a, args[++i], u)) return 2;
       (a == "--folds" ? options.folds : options.seed) = u;
@@ -528,7 +540,13 @@ int run_attribute_command(const std::vector<std::string>& args) {
     std::fprintf(stderr, "flotilla attribute: %s\n", s.message().c_str());
     return s.message().starts_with("--") ? 2 : 1;
   }
-  std::ofstream(dir + "/attribution.csv") << attribution_csv(r);
+  for (const auto& [name, text] : {std::pair{"/attribution.csv", attribution_csv(r)},
+                                   std::pair{"/attribution_scaling.csv", attribution_scaling_csv(r)}}) {
+    if (Status s = write_file_atomically(dir + name, text); !s.ok()) {
+      std::fprintf(stderr, "flotilla attribute: %s\n", s.message().c_str());
+      return 1;
+    }
+  }
   std::fputs(attribution_text(r).c_str(), stdout);
   std::printf("attribution=%s/attribution.csv\n", dir.c_str());
   return 0;

@@ -152,4 +152,39 @@ double normal_quantile(double p) {
   return z;
 }
 
+double regularized_upper_gamma(double a, double x) {
+  if (!(a > 0) || !(x >= 0)) return kNaN;
+  if (x == 0) return 1.0;
+  const double log_prefix = a * std::log(x) - x - std::lgamma(a);
+  if (x < a + 1) {
+    // Series for the lower function P(a, x) = e^-x x^a / Gamma(a) * sum x^n / (a (a+1) ... (a+n)).
+    double term = 1.0 / a, sum = term;
+    for (int n = 1; n < kMaxContinuedFractionTerms; ++n) {
+      term *= x / (a + n);
+      sum += term;
+      if (std::abs(term) < std::abs(sum) * kEpsilon) break;
+    }
+    return std::clamp(1.0 - sum * std::exp(log_prefix), 0.0, 1.0);
+  }
+  // Lentz's continued fraction for Q(a, x) (converges fast for x > a + 1).
+  double b = x + 1 - a, c = 1 / kTiny, d = 1 / b, h = d;
+  for (int n = 1; n < kMaxContinuedFractionTerms; ++n) {
+    const double an = -n * (n - a);
+    b += 2;
+    d = an * d + b;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = b + an / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1 / d;
+    const double delta = d * c;
+    h *= delta;
+    if (std::abs(delta - 1) < kEpsilon) break;
+  }
+  return std::clamp(std::exp(log_prefix) * h, 0.0, 1.0);
+}
+
+double chi_square_upper_tail(double x, double degrees_of_freedom) {
+  return regularized_upper_gamma(degrees_of_freedom / 2, std::max(0.0, x) / 2);
+}
+
 }  // namespace flotilla::verify

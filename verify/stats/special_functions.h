@@ -1,6 +1,6 @@
 #pragma once
 // Special functions behind the exact binomial intervals and the Wald tests: the regularized incomplete beta
-// function, its inverse, and the standard normal CDF and quantile.
+// function, its inverse, the standard normal CDF and quantile, and the chi-square tail (incomplete gamma).
 
 namespace flotilla::verify {
 
@@ -27,5 +27,12 @@ double normal_upper_tail(double z);
 /// Newton steps on normal_cdf to full double precision. Returns -inf for p = 0, +inf for p = 1 and NaN if p
 /// is outside [0, 1].
 double normal_quantile(double p);
+
+/// The regularized upper incomplete gamma function Q(a, x) = Gamma(a, x) / Gamma(a): a series for x < a + 1,
+/// Lentz's continued fraction above. Returns NaN if a <= 0 or x < 0.
+double regularized_upper_gamma(double a, double x);
+
+/// P(X >= x) for X chi-square with the given degrees of freedom (> 0): the likelihood-ratio test's p-value.
+double chi_square_upper_tail(double x, double degrees_of_freedom);
 
 }  // namespace flotilla::verify
