@@ -22,6 +22,7 @@ option(FLOTILLA_SANITIZE "Comma list of sanitizers, e.g. address,undefined" "")
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
+include(cmake/Version.cmake)
 
 if(FLOTILLA_TESTS)
   enable_testing()

@@ -20,7 +20,7 @@ add_library(flotilla_daemon STATIC
 )
 target_include_directories(flotilla_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flotilla_daemon PUBLIC flotilla_kb flotilla_algorithms flotilla_shell flotilla_sim_hal
-  flotilla_hal_core PRIVATE flotilla_platypus flotilla_navio2 flotilla_dronecan flotilla_warnings)
+  flotilla_hal_core PRIVATE flotilla_platypus flotilla_navio2 flotilla_dronecan flotilla_version flotilla_warnings)
 
 add_executable(flotillad main.cpp)
-target_link_libraries(flotillad PRIVATE flotilla_daemon flotilla_warnings)
+target_link_libraries(flotillad PRIVATE flotilla_daemon flotilla_version flotilla_warnings)

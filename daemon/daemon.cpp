@@ -18,6 +18,7 @@
 #include "daemon/log.h"
 #include "daemon/platform_factory.h"
 #include "daemon/startup_check.h"
+#include "flotilla/version.h"
 #include "kb/snapshot.h"
 
 namespace flotilla::daemon {
@@ -389,6 +390,7 @@ std::string Daemon::stats_text() const {
   }
   std::ostringstream o;
   o << "agent.id=\"" << agent_id_ << "\"\n"
+    << "version=" << kVersion << "\n"
     << "loop.hz=" << f.hz << "\n"
     << "loop.ticks=" << s.ticks << "\n"
     << "loop.overruns=" << s.overruns << "\n"

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "daemon/key_value_text.h"
 #include "daemon/log.h"
 #include "daemon/startup_check.h"
+#include "flotilla/version.h"
 #include "kb/key_file.h"
 
 namespace {
@@ -35,14 +37,21 @@ void print_usage(FILE* out) {
       "usage: flotillad [--config FILE] [--set key=value]...\n"
       "       flotillad --check-config FILE [--set key=value]...\n"
       "       flotillad --generate-key FILE\n"
-      "       flotillad --help | --help-config | --help-algorithms\n"
-      "Runs one vehicle's MAPE-K loop. Later --set options override the file.\n"
+      "       flotillad --help | --help-config | --help-algorithms | --version\n"
+      "Runs one vehicle's MAPE-K loop. Later --set options override the file. An option's value may\n"
+      "also be attached: --config=FILE, --set=key=value.\n"
       "--generate-key writes a new random 32-byte fleet key (mode 0600) to FILE, which must not exist;\n"
       "copy it to every vehicle and point transport.key_file at it.\n"
       "Signals: SIGTERM/SIGINT stop after the current tick (snapshot saved), SIGHUP re-reads the file.\n"
       "Exit codes: 0 stopped cleanly (or key written), 1 runtime failure (or key not written),\n"
       "2 bad configuration or usage.\n",
       out);
+}
+
+// The long options that take a value (FILE, key=value).
+bool takes_value(const std::string& option) {
+  return option == "--config" || option == "--check-config" || option == "--set" ||
+         option == "--generate-key";
 }
 
 }  // namespace
@@ -52,8 +61,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   bool check_only = false;
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
+    // getopt_long style: an option that takes a value also takes it attached, "--config=FILE".
+    std::string arg = argv[i];
+    std::optional<std::string> attached;
+    if (const size_t eq = arg.find('='); eq != std::string::npos && takes_value(arg.substr(0, eq))) {
+      attached = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
     auto next = [&](const char* what) -> std::string {
+      if (attached) return *attached;
       if (i + 1 >= argc) {
         std::fprintf(stderr, "flotillad: %s needs a value\n", what);
         std::exit(2);
@@ -62,6 +78,9 @@ int main(int argc, char** argv) {
     };
     if (arg == "--help" || arg == "-h") {
       print_usage(stdout);
+      return 0;
+    } else if (arg == "--version") {
+      std::printf("flotillad %s\n", flotilla::kVersion);
       return 0;
     } else if (arg == "--help-config") {
       std::fputs(flotilla::daemon::config_help_text().c_str(), stdout);

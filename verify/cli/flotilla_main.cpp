@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "flotilla/version.h"
 #include "verify/cli/campaign_commands.h"
 #include "verify/cli/sil_command.h"
 #include "verify/video/video_cli.h"
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (name == "--version" || name == "-V") {
-    std::printf("flotilla %s\n", FLOTILLA_VERSION);
+    std::printf("flotilla %s\n", flotilla::kVersion);
     return 0;
   }
   const std::vector<std::string> args = split_long_options({argv + 2, argv + argc});
