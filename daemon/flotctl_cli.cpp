@@ -1,15 +1,16 @@
 #include "daemon/flotctl_cli.h"
 
-#include <charconv>
+#include <algorithm>
 #include <istream>
 #include <optional>
 #include <ostream>
 #include <vector>
 
 #include "daemon/flotctl_client.h"
+#include "daemon/flotctl_options.h"
 #include "daemon/request_mac.h"
 #include "daemon/shell_commands.h"
-#include "daemon/shell_config.h"
+#include "flotilla/version.h"
 #include "kb/key_file.h"
 
 namespace flotilla::daemon {
@@ -19,65 +20,8 @@ namespace {
 constexpr size_t kMaxHistory = 1000;
 // Most list pages followed for one command (a guard against a misbehaving server).
 constexpr int kMaxPages = 100000;
-constexpr int kMaxTimeoutMs = 600'000;
 
 constexpr std::string_view kMorePrefix = "more=";
-
-struct Options {
-  std::string host = "127.0.0.1";
-  uint16_t port = kDefaultShellPort;
-  std::string key_file;
-  int timeout_ms = kFlotctlDefaultTimeoutMs;
-  std::string command;  // empty: interactive
-  bool help = false;
-};
-
-bool parse_int(const std::string& text, long long lo, long long hi, long long& out) {
-  auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && p == text.data() + text.size() && out >= lo && out <= hi;
-}
-
-// Fills `o` from `args`; options end at the first word that is not one (or after "--"). Returns the problem.
-std::string parse_options(std::span<const std::string> args, Options& o) {
-  size_t k = 0;
-  for (; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    if (a == "--") {
-      ++k;
-      break;
-    }
-    if (a == "-h" || a == "--help") {
-      o.help = true;
-      continue;
-    }
-    const bool takes_value = a == "-H" || a == "-p" || a == "--key" || a == "--timeout-ms";
-    if (!takes_value) {
-      if (a.size() > 1 && a[0] == '-') return "unknown option " + a;
-      break;
-    }
-    if (k + 1 == args.size()) return a + " needs a value";
-    const std::string& v = args[++k];
-    long long n = 0;
-    if (a == "-H") {
-      o.host = v;
-    } else if (a == "--key") {
-      o.key_file = v;
-    } else if (a == "-p") {
-      if (!parse_int(v, 1, 65535, n)) return "-p \"" + v + "\": want a port 1..65535";
-      o.port = static_cast<uint16_t>(n);
-    } else {
-      if (!parse_int(v, 1, kMaxTimeoutMs, n)) {
-        return "--timeout-ms \"" + v + "\": want 1.." + std::to_string(kMaxTimeoutMs);
-      }
-      o.timeout_ms = static_cast<int>(n);
-    }
-  }
-  for (; k < args.size(); ++k) {
-    if (!o.command.empty()) o.command.push_back(' ');
-    o.command += args[k];
-  }
-  return {};
-}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -132,12 +76,30 @@ class Session {
   std::ostream& err_;
 };
 
-int run_prompt(Session& session, std::istream& in, std::ostream& out, std::ostream& err, bool prompt) {
+// Reads lines from a stream; prints the prompt first when a person is typing them.
+class StreamLineSource final : public FlotctlLineSource {
+ public:
+  StreamLineSource(std::istream& in, std::ostream& out, bool prompt) : in_(in), out_(out), prompt_(prompt) {}
+  bool read(std::string& line) override {
+    if (prompt_) out_ << kFlotctlPrompt << std::flush;
+    return static_cast<bool>(std::getline(in_, line));
+  }
+  bool interactive() const override { return prompt_; }
+
+ private:
+  std::istream& in_;
+  std::ostream& out_;
+  bool prompt_;
+};
+
+// The request loop: interactive, it goes on whatever the replies and ends with 0; in batch mode every request
+// runs too, and the exit code is the worst reply's (2 no answer > 1 ERR > 0).
+int run_requests(Session& session, FlotctlLineSource& lines, std::ostream& out, std::ostream& err) {
+  const bool interactive = lines.interactive();
   std::vector<std::string> history;
   std::string line;
-  for (;;) {
-    if (prompt) out << "flotilla> " << std::flush;
-    if (!std::getline(in, line)) break;
+  int worst = kFlotctlOk;
+  while (lines.read(line)) {
     std::string request(trim(line));
     if (request.empty()) continue;
     if (request == "quit" || request == "exit") break;
@@ -151,30 +113,31 @@ int run_prompt(Session& session, std::istream& in, std::ostream& out, std::ostre
         continue;
       }
       request = history.back();
-      if (prompt) out << request << "\n";
+      if (interactive) out << request << "\n";
     }
     if (history.size() == kMaxHistory) history.erase(history.begin());
     history.push_back(request);
-    (void)session.send(request);  // the prompt goes on whatever the reply
+    lines.remember(request);
+    const int code = session.send(request);
+    if (!interactive) worst = std::max(worst, code);
   }
-  if (prompt) out << "\n";
-  return kFlotctlOk;
+  if (interactive) out << "\n";
+  return worst;
 }
 
 }  // namespace
 
 std::string flotctl_usage() {
   std::string u =
-      "usage: flotctl [-H host] [-p port] [--key FILE] [--timeout-ms N] [COMMAND...]\n"
-      "Sends one shell request to flotillad and prints the reply; with no COMMAND, reads requests from "
-      "stdin\n"
-      "(prompt 'flotilla> '; '!!' repeats the last one, 'history' lists them, 'quit' or EOF ends).\n"
-      "  -H host          numeric IPv4 address of the shell (default 127.0.0.1)\n"
-      "  -p port          UDP port of the shell (default 41000)\n"
-      "  --key FILE       sign every request with this key (32 raw bytes, mode 0600 or 0400)\n"
-      "  --timeout-ms N   wait this long for each reply (default 1000)\n"
-      "  -h, --help       print this and exit\n"
-      "Exit: 0 reply, 1 ERR reply, 2 no answer or usage error. Commands:\n";
+      "usage: flotctl [-h HOST] [-p PORT] [--key FILE] [--timeout-ms N] [COMMAND...]\n"
+      "Sends one shell request to flotillad and prints the reply. With no COMMAND, reads one request\n"
+      "per line from stdin: at a terminal with the prompt 'flotilla> ' ('!!' repeats the last request,\n"
+      "'history' lists them, 'quit' or EOF ends); from a pipe or a file (batch mode) sends every line.\n"
+      "Options end at the first word that is not one (or at '--'); -p41000, --port 41000 and\n"
+      "--port=41000 are the same.\n";
+  u += flotctl_options_help();
+  u += "Exit: 0 reply, 1 ERR reply, 2 no answer or usage error; in batch mode the worst request's\n"
+       "(2 if any got no answer, else 1 if any got an ERR), at the prompt 0. Commands:\n";
   for (const auto& c : shell_commands()) {
     u.append("  ").append(c.usage).append("\n      ").append(c.summary);
     if (c.modifies) u.append(" [needs allow_set]");
@@ -183,15 +146,19 @@ std::string flotctl_usage() {
   return u;
 }
 
-int run_flotctl(std::span<const std::string> args, std::istream& in, std::ostream& out, std::ostream& err,
-                bool prompt) {
-  Options o;
-  if (std::string problem = parse_options(args, o); !problem.empty()) {
-    err << "flotctl: " << problem << "\n" << flotctl_usage();
+int run_flotctl(std::span<const std::string> args, FlotctlLineSource& lines, std::ostream& out,
+                std::ostream& err) {
+  FlotctlOptions o;
+  if (std::string problem = parse_flotctl_options(args, o); !problem.empty()) {
+    err << "flotctl: " << problem << "\nTry 'flotctl --help' for more information.\n";
     return kFlotctlNoAnswerOrUsage;
   }
   if (o.help) {
     out << flotctl_usage();
+    return kFlotctlOk;
+  }
+  if (o.version) {
+    out << "flotctl " << kVersion << "\n";
     return kFlotctlOk;
   }
   std::optional<RequestKey> key;
@@ -210,7 +177,13 @@ int run_flotctl(std::span<const std::string> args, std::istream& in, std::ostrea
   }
   Session session(std::move(client), key, o.timeout_ms, out, err);
   if (!o.command.empty()) return session.send(o.command);
-  return run_prompt(session, in, out, err, prompt);
+  return run_requests(session, lines, out, err);
+}
+
+int run_flotctl(std::span<const std::string> args, std::istream& in, std::ostream& out, std::ostream& err,
+                bool prompt) {
+  StreamLineSource lines(in, out, prompt);
+  return run_flotctl(args, lines, out, err);
 }
 
 }  // namespace flotilla::daemon

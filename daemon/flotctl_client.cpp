@@ -1,6 +1,7 @@
 #include "daemon/flotctl_client.h"
 
 #include <arpa/inet.h>
+#include <netdb.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -8,17 +9,43 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 namespace flotilla::daemon {
+
+namespace {
+
+// The IPv4 address of `host`: numeric as is, else looked up with getaddrinfo (/etc/hosts, DNS, mDNS as the
+// system's nsswitch.conf says). Static builds (FLOTILLA_NUMERIC_HOSTS_ONLY) cannot look names up.
+Status resolve_ipv4(const std::string& host, in_addr& out) {
+  if (::inet_pton(AF_INET, host.c_str(), &out) == 1) return Status();
+#ifdef FLOTILLA_NUMERIC_HOSTS_ONLY
+  return Status::error("host \"" + host + "\": this static build takes numeric IPv4 addresses only");
+#else
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* found = nullptr;
+  if (int rc = ::getaddrinfo(host.c_str(), nullptr, &hints, &found); rc != 0) {
+    const std::string why = rc == EAI_SYSTEM ? std::strerror(errno) : ::gai_strerror(rc);
+    return Status::error("host \"" + host + "\" does not resolve to an IPv4 address (" + why + ")");
+  }
+  std::unique_ptr<addrinfo, decltype(&::freeaddrinfo)> owner(found, &::freeaddrinfo);
+  sockaddr_in first{};  // AF_INET was asked for, so ai_addr holds a sockaddr_in
+  std::memcpy(&first, found->ai_addr, sizeof(first));
+  out = first.sin_addr;
+  return Status();
+#endif
+}
+
+}  // namespace
 
 Status ShellClient::connect(const std::string& host, uint16_t port, ShellClient& out) {
   sockaddr_in sa{};
   sa.sin_family = AF_INET;
   sa.sin_port = htons(port);
-  if (::inet_pton(AF_INET, host.c_str(), &sa.sin_addr) != 1) {
-    return Status::error("-H \"" + host + "\": not a numeric IPv4 address");
-  }
+  if (Status s = resolve_ipv4(host, sa.sin_addr); !s.ok()) return s;
   const std::string where = host + ":" + std::to_string(port);
   UniqueFd sock(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0));
   if (!sock) return Status::error(std::string("socket: ") + std::strerror(errno));

@@ -15,7 +15,9 @@ class ShellClient {
  public:
   ShellClient() = default;
 
-  /// Opens a socket to `host` (numeric IPv4) : `port`. Fails naming the bad address; `out` is untouched then.
+  /// Opens a socket to `host` : `port`; `host` is a numeric IPv4 address or a name that resolves to one
+  /// (getaddrinfo; static builds take numeric addresses only). Fails with one line naming the host that does
+  /// not resolve, or the socket error; `out` is untouched then.
   [[nodiscard]] static Status connect(const std::string& host, uint16_t port, ShellClient& out);
 
   /// Sends `request` and waits up to `timeout_ms` for the reply, which goes to `reply` as received. Fails

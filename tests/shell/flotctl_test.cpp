@@ -8,6 +8,7 @@
 
 #include "daemon/shell_commands.h"
 #include "daemon/shell_server.h"
+#include "flotilla/version.h"
 #include "shell_test_support.h"
 
 extern char** environ;
@@ -75,6 +76,16 @@ class FlotctlTest : public ::testing::Test {
   std::unique_ptr<ShellServer> server_;
   std::string port_;
 };
+
+// The lines of `text`.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+constexpr char kLocation[] = "agent.boat1.location=[1.5,2.0]\n";
 
 // Tests that a reply is printed and exits 0.
 TEST_F(FlotctlTest, ExitsZeroOnAReply) {
@@ -147,6 +158,111 @@ TEST_F(FlotctlTest, ReadsRequestsFromStdin) {
   ProcessResult r = run_flotctl({"-p", port_}, "get agent.boat1.location\n!!\nquit\nget never.sent\n");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "agent.boat1.location=[1.5,2.0]\nagent.boat1.location=[1.5,2.0]\n");
+}
+
+// Tests that -h is the host, as in redis-cli (it used to be help).
+TEST_F(FlotctlTest, ShortHIsTheHost) {
+  start();
+  ProcessResult r = run_flotctl({"-h", "127.0.0.1", "-p", port_, "get", "agent.boat1.location"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, kLocation);
+}
+
+// Tests that --host takes its value attached (--host=HOST) or as the next word, and -H still works.
+TEST_F(FlotctlTest, LongHostWithAndWithoutEquals) {
+  start();
+  for (const std::vector<std::string>& host :
+       {std::vector<std::string>{"--host=127.0.0.1"}, {"--host", "127.0.0.1"}, {"-H", "127.0.0.1"}}) {
+    std::vector<std::string> args = host;
+    args.insert(args.end(), {"-p", port_, "get", "agent.boat1.location"});
+    ProcessResult r = run_flotctl(args);
+    EXPECT_EQ(r.exit_code, 0) << host[0] << ": " << r.err;
+    EXPECT_EQ(r.out, kLocation) << host[0];
+  }
+}
+
+// Tests that a host name is looked up: localhost reaches the shell on 127.0.0.1.
+TEST_F(FlotctlTest, HostNameLocalhostResolves) {
+  start();
+  ProcessResult r = run_flotctl({"-h", "localhost", "-p", port_, "get", "agent.boat1.location"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, kLocation);
+}
+
+// Tests that a name that does not resolve is one error line naming the host, and exit 2 (.invalid never
+// resolves, RFC 6761).
+TEST_F(FlotctlTest, UnknownHostNameIsOneClearError) {
+  ProcessResult r = run_flotctl({"-h", "no-such-boat.invalid", "get", "x"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  ASSERT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  EXPECT_TRUE(r.err.starts_with("flotctl: host \"no-such-boat.invalid\" does not resolve to an IPv4 address"))
+      << r.err;
+}
+
+// Tests the getopt_long spellings of the port: -pPORT, --port PORT, --port=PORT.
+TEST_F(FlotctlTest, PortSpellings) {
+  start();
+  for (const std::vector<std::string>& port :
+       {std::vector<std::string>{"-p" + port_}, {"--port", port_}, {"--port=" + port_}}) {
+    std::vector<std::string> args = port;
+    args.insert(args.end(), {"get", "agent.boat1.location"});
+    ProcessResult r = run_flotctl(args);
+    EXPECT_EQ(r.exit_code, 0) << port[0] << ": " << r.err;
+    EXPECT_EQ(r.out, kLocation) << port[0];
+  }
+}
+
+// Tests that options stop at the command: a negative number in it is a value, not an option.
+TEST_F(FlotctlTest, NegativeNumberInTheCommandIsNotAnOption) {
+  ShellConfig cfg;
+  cfg.allow_set = true;
+  start(cfg);
+  ProcessResult r = run_flotctl({"--port=" + port_, "--timeout-ms=2000", "set", "a.b", "-3"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "a.b=-3\n");
+  EXPECT_EQ(kb_.get("a.b"), kb::Value(int64_t{-3}));
+}
+
+// Tests that help is --help or -?, and -h alone is a usage error that says where help went.
+TEST_F(FlotctlTest, HelpIsLongOrQuestionMark) {
+  for (const char* help : {"--help", "-?"}) {
+    ProcessResult r = run_flotctl({help});
+    EXPECT_EQ(r.exit_code, 0) << help;
+    EXPECT_TRUE(r.out.starts_with("usage: flotctl [-h HOST]")) << help << ": " << r.out;
+  }
+  ProcessResult bare_h = run_flotctl({"-h"});
+  EXPECT_EQ(bare_h.exit_code, 2);
+  EXPECT_TRUE(bare_h.err.starts_with("flotctl: -h needs a value (HOST); help is --help\n")) << bare_h.err;
+  ProcessResult unknown = run_flotctl({"--bogus", "get", "x"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(unknown.err.starts_with("flotctl: unknown option --bogus\n")) << unknown.err;
+}
+
+// Tests that --version prints the build's version (project(flotilla VERSION ...)) and exits 0.
+TEST_F(FlotctlTest, VersionPrintsTheBuildVersion) {
+  ProcessResult r = run_flotctl({"--version"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, std::string("flotctl ") + kVersion + "\n");
+}
+
+// Tests that in batch mode every request runs and an ERR reply makes the exit code 1, even when later
+// requests succeed.
+TEST_F(FlotctlTest, BatchExitsOneAfterAnErrReply) {
+  start();
+  ProcessResult r = run_flotctl({"-p", port_}, "get nope\nget agent.boat1.location\n");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.out, std::string("ERR no such key: nope\n") + kLocation);
+}
+
+// Tests that in batch mode a request without an answer makes the exit code 2.
+TEST_F(FlotctlTest, BatchExitsTwoWhenARequestGotNoAnswer) {
+  std::unique_ptr<ShellServer> silent;
+  ASSERT_TRUE(ShellServer::create(kb_, {}, {}, silent).ok());  // created, never started
+  ProcessResult r =
+      run_flotctl({"-p", std::to_string(silent->bound_port()), "--timeout-ms", "200"}, "get x\nget y\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines_of(r.err).size(), 2u) << r.err;
 }
 
 }  // namespace
