@@ -159,6 +159,25 @@ std::string file_text(const std::string& path) {
   return ss.str();
 }
 
+std::string first_line(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  return line;
+}
+
+// Expects the report's figure BASE (relative to DIR) as BASE.svg (XML) and BASE.png, both drawn, and linked
+// from the report `md` by relative paths.
+void expect_figure(const std::string& dir, const std::string& base, const std::string& md) {
+  const std::string svg = file_text(dir + "/" + base + ".svg"), png = file_text(dir + "/" + base + ".png");
+  EXPECT_TRUE(svg.starts_with("<?xml") || svg.starts_with("<svg")) << base << ".svg: " << svg.substr(0, 80);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos) << base << ".svg";
+  EXPECT_GT(png.size(), 5000u) << base << ".png";
+  EXPECT_EQ(png.substr(0, 4), "\x89PNG") << base << ".png";
+  EXPECT_NE(md.find("](" + base + ".png)"), std::string::npos) << md;
+  EXPECT_NE(md.find("[SVG](" + base + ".svg)"), std::string::npos) << md;
+}
+
 // Tests that `flotilla report` re-runs the first failing trial, states the re-run's outcome and digest and
 // that they equal the trials.csv row; and that it says so loudly when a row's digest does not repeat.
 TEST(CampaignE2e, ReportComparesTheReRunWithTheTrialsRow) {
@@ -176,6 +195,15 @@ TEST(CampaignE2e, ReportComparesTheReRunWithTheTrialsRow) {
       md.find("re-run for this figure: failure, digest `" + first->digest + "`, the same as in trials.csv"),
       std::string::npos)
       << md;
+  // The trial's figure, and its data: the re-run's recording with the outcome it marks.
+  const std::string name = fs::path(dir).filename().string();
+  const std::string trial = "figures/" + name + "-trial-" + std::to_string(first->trial);
+  expect_figure(dir, trial, md);
+  EXPECT_TRUE(first_line(dir + "/" + trial + "/poses.csv").starts_with("t_s,agent,role,true_x_m,true_y_m,"));
+  EXPECT_TRUE(
+      first_line(dir + "/" + trial + "/outcome.csv").starts_with("outcome,failure_kind,first_failure_s,"));
+  EXPECT_NE(file_text(dir + "/" + trial + ".svg").find("picture at "), std::string::npos);
+  expect_figure(dir, "figures/" + name + "-estimate", md);
   // A row whose digest the re-run does not give (as a non-deterministic build would leave it).
   std::string csv = file_text(dir + "/trials.csv");
   csv.replace(csv.find(first->digest), first->digest.size(), std::string(32, '0'));
@@ -198,6 +226,14 @@ TEST(CampaignE2e, ReportShowsThePapersFiguresAndTheChosenInputs) {
   ASSERT_EQ(run({"report", dir, "--out", dir + "/report.md", "--no-trajectory"}, &log), 0) << log;
   const std::string md = file_text(dir + "/report.md");
   EXPECT_NE(md.find("| 0.0011 (Table I, test) |"), std::string::npos) << md;
+  // The estimate and ROC figures with the data they are drawn from.
+  const std::string figures = dir + "/figures/" + fs::path(dir).filename().string();
+  expect_figure(dir, "figures/" + fs::path(dir).filename().string() + "-estimate", md);
+  expect_figure(dir, "figures/" + fs::path(dir).filename().string() + "-roc", md);
+  EXPECT_EQ(first_line(figures + "-estimate.csv"), "trials,estimate,ci_lower,ci_upper");
+  EXPECT_EQ(first_line(figures + "-roc.csv"), "false_positive_rate,true_positive_rate");
+  EXPECT_NE(file_text(figures + "-roc.svg").find("AUC"), std::string::npos) << "no AUC in the ROC's legend";
+  EXPECT_NE(file_text(figures + "-estimate.svg").find("Clopper-Pearson"), std::string::npos);
   EXPECT_NE(md.find("(the paper: 0.8700)"), std::string::npos) << md;
   EXPECT_NE(md.find("Inputs (attribute.inputs): distance."), std::string::npos) << md;
   EXPECT_EQ(md.find("| guard_x"), std::string::npos) << md;  // not an attribution input

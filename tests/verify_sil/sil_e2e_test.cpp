@@ -28,6 +28,13 @@ std::string run(const std::string& cmd, int* code) {
   return out;
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
 std::string temp_dir() {
   char tmpl[] = "/tmp/flotilla-sil-XXXXXX";
   return mkdtemp(tmpl);
@@ -109,7 +116,48 @@ TEST(SilE2E, DemoScenarioRunsSixGossipingDaemons) {
 
   const std::string plot = run(std::string(FLOTILLA_PATH) + " plot " + dir + "/demo", &code);
   ASSERT_EQ(code, 0) << plot;
+  EXPECT_NE(plot.find("plot=" + dir + "/demo/mission.svg\nplot=" + dir + "/demo/mission.png"),
+            std::string::npos)
+      << plot;
   ASSERT_EQ(stat((dir + "/demo/mission.png").c_str(), &st), 0);
+  EXPECT_GT(st.st_size, 10000);
+  EXPECT_TRUE(file_text(dir + "/demo/mission.svg").starts_with("<?xml"));
+  EXPECT_FALSE(std::ifstream(dir + "/demo/outcome.csv")) << "the demo has no vip and photographer to score";
+}
+
+// Tests that a failing mission leaves outcome.csv (what, when, between whom) beside poses.csv, and that
+// `flotilla plot --out` writes the figure marking it as SVG and PNG.
+TEST(SilE2E, FailingMissionWritesItsOutcomeForThePlot) {
+  const std::string dir = temp_dir();
+  int code = 0;
+  // tiny-guard with the guard far away: the photographer gets its picture after exposure_s (2 s).
+  const std::string out =
+      run(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
+              "/tests/verify_campaign/tiny-guard.conf --set vehicle.guard.sim.start=40,0" +
+              " --set vehicle.cam.sim.start=10,0 --out " + dir + "/run",
+          &code);
+  ASSERT_EQ(code, 0) << out;
+  ASSERT_NE(out.find("failure=picture at_s="), std::string::npos) << out;
+  std::ifstream outcome(dir + "/run/outcome.csv");
+  std::string header, row;
+  std::getline(outcome, header);
+  std::getline(outcome, row);
+  EXPECT_EQ(header,
+            "outcome,failure_kind,first_failure_s,vehicles,first_exposure_failure_s,first_collision_s,"
+            "collided_pairs,longest_exposure_s,min_separation_m,protect_radius_m,camera_range_m,"
+            "collision_distance_m,exposure_s");
+  EXPECT_TRUE(row.starts_with("failure,picture,2")) << row;
+  EXPECT_NE(row.find(",cam+vip,"), std::string::npos) << row;
+  EXPECT_TRUE(row.ends_with(",3,30,1,2")) << row;  // protect radius 3 m, camera range 30 m, ..., exposure 2 s
+  const std::string plot =
+      run(std::string(FLOTILLA_PATH) + " plot " + dir + "/run --out " + dir + "/fig.png --title tiny", &code);
+  ASSERT_EQ(code, 0) << plot;
+  const std::string svg = file_text(dir + "/fig.svg");
+  EXPECT_TRUE(svg.starts_with("<?xml")) << svg.substr(0, 80);
+  EXPECT_NE(svg.find("picture at 2"), std::string::npos) << "the failure is not marked";
+  EXPECT_NE(svg.find("guard (protector)"), std::string::npos);
+  struct stat st {};
+  ASSERT_EQ(stat((dir + "/fig.png").c_str(), &st), 0);
   EXPECT_GT(st.st_size, 10000);
 }
 

@@ -1,6 +1,5 @@
 # verify/campaign: statistical model-checking campaigns (run, resume, shard, merge), input attribution and
 # the Markdown report with its figures.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(flotilla_campaign STATIC
   attribution.cpp
   campaign_params.cpp
@@ -10,7 +9,6 @@ add_library(flotilla_campaign STATIC
   resume_check.cpp
   campaign_summary.cpp
   campaign_tracker.cpp
-  chart_png.cpp
   cross_entropy_stage.cpp
   danger_score.cpp
   flat_json.cpp
@@ -21,4 +19,4 @@ add_library(flotilla_campaign STATIC
 )
 target_include_directories(flotilla_campaign PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flotilla_campaign PUBLIC flotilla_sil flotilla_stats Threads::Threads
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs flotilla_warnings)
+  PRIVATE flotilla_warnings)

@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "verify/campaign/attribution.h"
 #include "verify/campaign/campaign_summary.h"
-#include "verify/campaign/chart_png.h"
 #include "verify/campaign/shard_merge.h"
+#include "verify/sil/figure_script.h"
 #include "verify/sil/fleet_launcher.h"
+#include "verify/sil/outcome_file.h"
 #include "verify/sil/recording.h"
 #include "verify/sil/trajectory_plot.h"
 #include "verify/sil/trial_setup.h"
@@ -26,11 +28,30 @@ std::string f4(double v) {
   return buf;
 }
 
+// Round-trip precision for the figures' data files.
+std::string g17(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+// "95 %" for 0.95.
+std::string percent(double confidence) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g %%", confidence * 100);
+  return buf;
+}
+
 // Four significant digits: rare failure rates (1.2e-04) keep their precision.
 std::string g4(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.4g", v);
   return buf;
+}
+
+// The PNG shown inline, the SVG and the data beside it (paths relative to the report).
+std::string figure_link(const std::string& alt, const std::string& base, const std::string& data) {
+  return "![" + alt + "](" + base + ".png)\n\n([SVG](" + base + ".svg); data `" + data + "`)\n\n";
 }
 
 // One folder, read and decided.
@@ -66,10 +87,13 @@ Status load(const std::string& dir, Campaign& c) {
   return Status();
 }
 
-// Estimate and interval after each counted trial in index order (at most ~300 points).
-Status draw_estimate(const Campaign& c, const std::string& png) {
+// Estimate and interval after each counted trial in index order (at most ~300 points): `base`.csv
+// (trials,estimate,ci_lower,ci_upper), drawn to `base`.svg and `base`.png.
+Status draw_estimate(const Campaign& c, const std::string& base) {
   CampaignTracker t(c.rule);
-  std::vector<double> n, est, lo, hi;
+  const std::string csv = base + ".csv";
+  std::ofstream f(csv);
+  f << "trials,estimate,ci_lower,ci_upper\n";
   const size_t total = c.table.rows.size(), step = std::max<size_t>(1, total / 300);
   uint64_t last_counted = 0;
   for (size_t i = 0; i < total; ++i) {
@@ -77,44 +101,36 @@ Status draw_estimate(const Campaign& c, const std::string& png) {
     const CampaignState& s = t.state();
     if (s.counted == 0 || s.counted == last_counted || (i % step != 0 && i + 1 != total)) continue;
     last_counted = s.counted;
-    const CampaignIntervals iv = campaign_intervals(s, c.rule.confidence);
-    n.push_back(static_cast<double>(s.counted));
-    est.push_back(s.estimate());
-    lo.push_back(iv.clopper_pearson.lower);
-    hi.push_back(iv.clopper_pearson.upper);
+    const CampaignIntervals intervals = campaign_intervals(s, c.rule.confidence);
+    const ProportionInterval& iv = intervals.of_estimate(s);
+    f << s.counted << "," << g17(s.estimate()) << "," << g17(iv.lower) << "," << g17(iv.upper) << "\n";
   }
-  ChartSpec spec;
-  spec.title = c.name + ": failure probability estimate vs trials";
-  spec.x_label = "trials (index order)";
-  spec.y_label = "P(failure)";
-  spec.y_range =
-      std::make_pair(0.0, std::min(1.0, std::max(0.05, *std::max_element(hi.begin(), hi.end()) * 1.1)));
-  spec.lines.push_back(ChartLine{n, hi, {120, 160, 230}, 1, "Clopper-Pearson " + f4(c.rule.confidence)});
-  spec.lines.push_back(ChartLine{n, lo, {120, 160, 230}, 1, ""});
-  spec.lines.push_back(ChartLine{n, est, {200, 30, 30}, 2, "estimate"});
-  return draw_chart_png(spec, png);
+  if (last_counted == 0) return Status::error("no counted trial to draw");
+  f.close();
+  if (!f) return Status::error(csv + ": cannot write");
+  const std::string interval =
+      percent(c.rule.confidence) + " " +
+      (c.rule.importance ? "normal interval (weighted)" : "Clopper-Pearson interval");
+  return run_figure_script({"estimate", "--data", csv, "--interval", interval, "--title",
+                            c.name + ": failure probability vs trials", "--out", base});
 }
 
-Status draw_roc(const Campaign& c, const AttributionResult& a, const std::string& png) {
+// The out-of-fold ROC curve (in-sample without cross-validation): `base`.csv
+// (false_positive_rate,true_positive_rate), drawn to `base`.svg and `base`.png.
+Status draw_roc(const Campaign& c, const AttributionResult& a, const std::string& base) {
   auto curve = roc_curve(a.scores, a.labels);
   if (!curve.ok()) return Status::error(curve.error());
-  ChartLine l{{},
-              {},
-              {30, 90, 200},
-              2,
-              a.cv_auc ? "out-of-fold, AUC " + f4(*a.cv_auc) : "in-sample, AUC " + f4(a.in_sample_auc)};
-  for (const RocPoint& p : curve.value()) {
-    l.x.push_back(p.false_positive_rate);
-    l.y.push_back(p.true_positive_rate);
-  }
-  ChartSpec spec;
-  spec.title = c.name + ": ROC of the attribution model";
-  spec.x_label = "false positive rate";
-  spec.y_label = "true positive rate";
-  spec.x_range = spec.y_range = std::make_pair(0.0, 1.0);
-  spec.diagonal = true;
-  spec.lines.push_back(l);
-  return draw_chart_png(spec, png);
+  const std::string csv = base + ".csv";
+  std::ofstream f(csv);
+  f << "false_positive_rate,true_positive_rate\n";
+  for (const RocPoint& p : curve.value())
+    f << g17(p.false_positive_rate) << "," << g17(p.true_positive_rate) << "\n";
+  f.close();
+  if (!f) return Status::error(csv + ": cannot write");
+  const std::string label =
+      a.cv_auc ? "out-of-fold, AUC " + f4(*a.cv_auc) : "in-sample, AUC " + f4(a.in_sample_auc);
+  return run_figure_script({"roc", "--data", csv, "--auc-label", label, "--title",
+                            c.name + ": ROC of the attribution model", "--out", base});
 }
 
 // What a re-run of a trial gave, beside what trials.csv holds.
@@ -123,9 +139,10 @@ struct Rerun {
   std::string digest;
 };
 
-// Re-runs trial `trial` with recording and plots it; the title states the re-run's outcome and digest.
+// Re-runs trial `trial` with recording (and its outcome.csv) and plots it to `base`.svg and `base`.png; the
+// title states the re-run's outcome and digest.
 Status plot_trial(const Campaign& c, uint64_t trial, const std::string& flotillad, const std::string& run_dir,
-                  const std::string& png, Rerun& rerun) {
+                  const std::string& base, Rerun& rerun) {
   Scenario s;
   std::vector<std::string> errors;
   load_scenario(c.params.scenario_path, c.params.sets, s, errors);
@@ -156,12 +173,15 @@ Status plot_trial(const Campaign& c, uint64_t trial, const std::string& flotilla
     return st;
   if (!r.ok) return Status::error("re-run of trial " + std::to_string(trial) + ": " + r.error);
   if (Status st = merge_recording(run_dir, vehicles); !st.ok()) return st;
+  std::map<std::string, std::string> roles;
+  for (const VehicleResult& v : r.vehicles) roles[v.id] = v.role;
+  if (Status st = write_outcome_csv(run_dir, roles, s.outcome, r.outcome); !st.ok()) return st;
   rerun.outcome = !r.outcome ? "unscored" : r.outcome->failed ? "failure" : "success";
   rerun.digest = r.digest;
   const std::string title = c.name + " trial " + std::to_string(trial) + " seed " +
                             std::to_string(c.params.seed) + ": re-run " + rerun.outcome + ", digest " +
                             rerun.digest.substr(0, 8);
-  return plot_trajectories(run_dir, png, title);
+  return plot_trajectories(run_dir, base, title);
 }
 
 }  // namespace
@@ -237,9 +257,9 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
       for (const std::string& line : c.params.proposal) o += line + "\n";
       o += "```\n\n";
     }
-    const std::string est_png = "figures/" + c.name + "-estimate.png";
-    if (Status s = draw_estimate(c, (base / est_png).string()); s.ok()) {
-      o += "![estimate vs trials](" + est_png + ")\n\n";
+    const std::string estimate = "figures/" + c.name + "-estimate";
+    if (Status s = draw_estimate(c, (base / estimate).string()); s.ok()) {
+      o += figure_link("estimate vs trials", estimate, estimate + ".csv");
     } else {
       notes.push_back(c.name + ": estimate figure: " + s.message());
     }
@@ -271,9 +291,9 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
       if (!a.fit.warning.empty()) o += " Warning: " + a.fit.warning + ".";
       for (const std::string& why : a.distrust) o += " **Not to be trusted: " + why + ".**";
       o += "\n\n";
-      const std::string roc_png = "figures/" + c.name + "-roc.png";
-      if (Status rs = draw_roc(c, a, (base / roc_png).string()); rs.ok()) {
-        o += "![ROC](" + roc_png + ")\n\n";
+      const std::string roc = "figures/" + c.name + "-roc";
+      if (Status rs = draw_roc(c, a, (base / roc).string()); rs.ok()) {
+        o += figure_link("ROC", roc, roc + ".csv");
       } else {
         notes.push_back(c.name + ": ROC figure: " + rs.message());
       }
@@ -283,11 +303,11 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
     if (first == c.table.rows.end()) {
       o += "No failing trial to plot.\n";
     } else if (options.trajectories) {
-      const std::string png = "figures/" + c.name + "-trial-" + std::to_string(first->trial) + ".png";
+      const std::string figure = "figures/" + c.name + "-trial-" + std::to_string(first->trial);
       const std::string run_dir =
           (base / "figures" / (c.name + "-trial-" + std::to_string(first->trial))).string();
       Rerun rerun;
-      if (Status s = plot_trial(c, first->trial, options.flotillad, run_dir, (base / png).string(), rerun);
+      if (Status s = plot_trial(c, first->trial, options.flotillad, run_dir, (base / figure).string(), rerun);
           s.ok()) {
         o += "First failing trial " + std::to_string(first->trial) + " (`flotilla sil " +
              c.params.scenario_path + " --trial " + std::to_string(first->trial) + " --seed " +
@@ -306,7 +326,7 @@ Status write_campaign_report(const ReportOptions& options, std::vector<std::stri
                           " did not repeat on re-run (digest " + rerun.digest + ", trials.csv " +
                           first->digest + ")");
         }
-        o += "\n\n![trial](" + png + ")\n";
+        o += "\n\n" + figure_link("trial", figure, figure + "/poses.csv, " + figure + "/outcome.csv");
       } else {
         o += "First failing trial " + std::to_string(first->trial) + ": re-run failed (" + s.message() +
              ").\n";

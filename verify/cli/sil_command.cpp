@@ -10,8 +10,10 @@
 #include <map>
 #include <sstream>
 
+#include "verify/sil/figure_script.h"
 #include "verify/sil/fleet_launcher.h"
 #include "verify/sil/mission_scoring.h"
+#include "verify/sil/outcome_file.h"
 #include "verify/sil/recording.h"
 #include "verify/sil/scenario.h"
 #include "verify/sil/trajectory_plot.h"
@@ -209,6 +211,11 @@ int run_sil_command(const std::vector<std::string>& args) {
     } else {
       text += "recording: " + s.message() + "\n";
     }
+    // How it was scored, for `flotilla plot` (none for a mission cut short: a stale file is removed).
+    std::map<std::string, std::string> roles;
+    for (const VehicleResult& v : result.vehicles) roles[v.id] = v.role;
+    if (Status s = write_outcome_csv(out_dir, roles, scenario.outcome, result.outcome); !s.ok())
+      text += "recording: " + s.message() + "\n";
   }
   std::fputs(text.c_str(), stdout);
   std::ofstream(out_dir + "/summary.txt") << text;
@@ -220,8 +227,13 @@ int run_plot_command(const std::vector<std::string>& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--help" || args[i] == "-h") {
       std::puts(
-          "usage: flotilla plot DIR [--out mission.png] [--title TEXT]\n"
-          "Draws the recorded true trajectories of DIR/poses.csv (default output DIR/mission.png).");
+          "usage: flotilla plot DIR [--out FILE] [--title TEXT]\n"
+          "Draws the recorded true trajectories of DIR/poses.csv, with the failure of DIR/outcome.csv when\n"
+          "present, as FILE.svg and FILE.png (default DIR/mission; a .png or .svg ending is dropped). The "
+          "figure\n"
+          "is drawn by matplotlib (python3-matplotlib) running verify/plot/flotilla_figures.py; "
+          "FLOTILLA_PYTHON\n"
+          "and FLOTILLA_PLOT_SCRIPT override the interpreter and the script.");
       return 0;
     } else if (args[i] == "--out" && i + 1 < args.size()) {
       out = args[++i];
@@ -235,16 +247,16 @@ int run_plot_command(const std::vector<std::string>& args) {
     }
   }
   if (dir.empty()) {
-    std::fputs("usage: flotilla plot DIR [--out mission.png] [--title TEXT]\n", stderr);
+    std::fputs("usage: flotilla plot DIR [--out FILE] [--title TEXT]\n", stderr);
     return 2;
   }
-  if (out.empty()) out = dir + "/mission.png";
+  out = figure_base(out.empty() ? dir + "/mission" : out);
   if (title.empty()) title = dir;
   if (Status s = plot_trajectories(dir, out, title); !s.ok()) {
     std::fprintf(stderr, "flotilla plot: %s\n", s.message().c_str());
     return 1;
   }
-  std::printf("plot=%s\n", out.c_str());
+  std::printf("plot=%s.svg\nplot=%s.png\n", out.c_str(), out.c_str());
   return 0;
 }
 

@@ -11,7 +11,7 @@ namespace flotilla::verify {
 /// errors.
 int run_sil_command(const std::vector<std::string>& args);
 
-/// flotilla plot DIR [--out mission.png] [--title TEXT].
+/// flotilla plot DIR [--out FILE] [--title TEXT]: FILE.svg and FILE.png (default DIR/mission).
 int run_plot_command(const std::vector<std::string>& args);
 
 /// The folder holding this executable (flotillad is looked for next to flotilla).
