@@ -33,13 +33,6 @@ std::string file_text(const std::string& path) {
   return ss.str();
 }
 
-std::string first_line(const std::string& path) {
-  std::ifstream f(path);
-  std::string line;
-  std::getline(f, line);
-  return line;
-}
-
 // Expects BASE.svg (XML) and BASE.png (a PNG signature) to exist and hold a drawing.
 void expect_svg_and_png(const std::string& base) {
   const std::string svg = file_text(base + ".svg");

@@ -29,7 +29,7 @@ std::string run(const std::string& cmd, int* code) {
 }
 
 std::string file_text(const std::string& path) {
-  std::ifstream f(path);
+  std::ifstream f(path, std::ios::binary);
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
@@ -280,13 +280,6 @@ TEST(SilE2E, SameSeedSameTrajectoryAtAnyTimeScale) {
   }
   EXPECT_GT(compared, 60u);
   EXPECT_LT(worst, 0.05) << "true positions differ by up to " << worst << " m";
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 // The value of "name=" at the start of a line of `out` (empty when absent); values end at a space or newline.

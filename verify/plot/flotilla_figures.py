@@ -27,7 +27,7 @@ try:
     matplotlib.use("Agg")  # files only, never a display
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
-    from matplotlib.patches import Circle, Patch
+    from matplotlib.patches import Circle, Patch, Rectangle
     from matplotlib.ticker import MaxNLocator
 except ImportError as e:
     sys.stderr.write(
@@ -43,7 +43,8 @@ ROLE_COLOURS = {
     "vip": ["#1b7837"],
     "photographer": ["#c51b7d"],
     "protector": ["#2166ac", "#4393c3", "#053061", "#5e8fc7", "#1a4f8a", "#7fb2e0", "#0b3d75", "#3d7dbb"],
-    "other": ["#7f7f7f", "#b07c2e", "#6a3d9a", "#999999"],
+    "other": ["#7f7f7f", "#b07c2e", "#6a3d9a", "#17becf", "#bcbd22", "#8c564b", "#e377c2", "#393b79", "#637939",
+              "#ad494a"],
 }
 FAILURE_COLOUR = "#d62728"
 
@@ -180,8 +181,9 @@ def nice_step(span, count):
     return 10 * mag
 
 
-def path_length(tr):
-    return sum(math.hypot(tr.x[i + 1] - tr.x[i], tr.y[i + 1] - tr.y[i]) for i in range(len(tr.t) - 1))
+def path_length(tr, t_from=-math.inf, t_to=math.inf):
+    xs, ys = tr.between(t_from, t_to)
+    return sum(math.hypot(xs[i + 1] - xs[i], ys[i + 1] - ys[i]) for i in range(len(xs) - 1))
 
 
 def vehicle_label(tr):
@@ -202,132 +204,210 @@ def colours(tracks):
     return out
 
 
-def mission(args):
-    tracks = read_tracks(args.poses)
-    outcome = read_outcome(args.outcome)
-    colour = colours(tracks)
-    by_id = {tr.agent: tr for tr in tracks}
-    t_end = max(tr.t[-1] for tr in tracks)
-    t_start = min(tr.t[0] for tr in tracks)
+def draw_tracks(ax, tracks, colour, t_from, t_to, ends=True):
+    """The tracks over [t_from, t_to]; start and end markers where the window holds them."""
+    for tr in tracks:
+        c = colour[tr.agent]
+        lw = 1.8 if tr.role in ("vip", "photographer") else 1.3
+        xs, ys = tr.between(t_from, t_to)
+        if t_to < tr.t[-1]:
+            x, y = tr.at(t_to)
+            xs, ys = xs + [x], ys + [y]
+        ax.plot(xs, ys, color=c, lw=lw, zorder=3, solid_capstyle="round")
+        if ends and t_from <= tr.t[0]:
+            ax.plot(tr.x[0], tr.y[0], "o", ms=5, mfc="white", mec=c, mew=1.4, zorder=5)
+        if ends and t_to >= tr.t[-1]:
+            ax.plot(tr.x[-1], tr.y[-1], "s", ms=5, color=c, zorder=5)
 
-    fig, ax = plt.subplots(figsize=(7.4, 5.6))
-    ax.set_aspect("equal", adjustable="datalim")
+
+def freeze_view(ax, margin=0.06):
+    """The view is what was drawn so far (with a margin); radii drawn later are clipped rather than widen it."""
+    ax.margins(margin)
+    ax.autoscale_view()
+    ax.set_autoscale_on(False)
+
+
+def draw_times(ax, tracks, colour, t_from, t_to, tick_s, label_s, labelled):
+    """A dot on every track each tick_s in [t_from, t_to]; every label_s a time label on `labelled`, skipping
+    any that would land near one already placed (labels never pile up where a track circles)."""
+    for tr in tracks:
+        lo, hi = max(t_from, tr.t[0]), min(t_to, tr.t[-1])
+        times = [k * tick_s for k in range(int(math.ceil(lo / tick_s)), int(math.floor(hi / tick_s)) + 1)]
+        pts = [tr.at(t) for t in times]
+        if pts:
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=2.6, mfc="white", mec=colour[tr.agent],
+                    mew=0.9, zorder=4)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    min_gap = 0.07 * max(x1 - x0, y1 - y0)
+    placed = []
+    for k in range(int(math.ceil(t_from / label_s)), int(math.floor(t_to / label_s)) + 1):
+        t = k * label_s
+        if t <= labelled.t[0] or t >= labelled.t[-1] - 0.25 * label_s:
+            continue
+        x, y = labelled.at(t)
+        if not (x0 <= x <= x1 and y0 <= y <= y1) or any(math.hypot(x - a, y - b) < min_gap for a, b in placed):
+            continue
+        placed.append((x, y))
+        ax.annotate("%g s" % t, (x, y), xytext=(4, -9), textcoords="offset points", fontsize=7,
+                    color="#333333", zorder=6, annotation_clip=True,
+                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.75))
+
+
+class Snapshot:
+    """What the outcome predicate looked at, at the instant that matters: the failure, else the end."""
+
+    def __init__(self, outcome, tracks, t_end):
+        self.params = {k: float(outcome[k]) for k in ("protect_radius_m", "camera_range_m",
+                                                      "collision_distance_m", "exposure_s")}
+        self.failed = outcome["outcome"] == "failure"
+        self.kind = outcome["failure_kind"]
+        self.t = float(outcome["first_failure_s"]) if self.failed and outcome["first_failure_s"] else t_end
+        by_id = {tr.agent: tr for tr in tracks}
+        self.vip = next((tr for tr in tracks if tr.role == "vip"), None)
+        self.photographer = next((tr for tr in tracks if tr.role == "photographer"), None)
+        self.protectors = [tr for tr in tracks if tr.role == "protector"]
+        self.involved = [by_id[v] for v in outcome["vehicles"].split("+") if v in by_id] if self.failed else []
+        self.picture = self.failed and "picture" in self.kind
+        self.collision = self.failed and "collision" in self.kind
+        self.sight = self.vip is not None and self.photographer is not None and (not self.failed or self.picture)
+        self.label = "%s at %.1f s: %s" % (self.kind, self.t, " + ".join(tr.agent for tr in self.involved))
+
+    def draw(self, ax, colour):
+        when = "t = %.1f s" % self.t
+        p = self.params
+        handles = []
+        if self.picture and self.photographer is not None:
+            xs, ys = self.photographer.between(self.t - p["exposure_s"], self.t)
+            ax.plot(xs, ys, color=FAILURE_COLOUR, lw=5, alpha=0.35, zorder=2, solid_capstyle="round")
+            handles.append(Line2D([], [], color=FAILURE_COLOUR, lw=5, alpha=0.35,
+                                  label="photographer exposed for the last %g s" % p["exposure_s"]))
+        if self.sight:
+            (px, py), (vx, vy) = self.photographer.at(self.t), self.vip.at(self.t)
+            sight_colour = FAILURE_COLOUR if self.failed else "#555555"
+            ax.plot([px, vx], [py, vy], color=sight_colour, ls="--", lw=1.0, zorder=6)
+            handles.append(Line2D([], [], color=sight_colour, ls="--", lw=1.0,
+                                  label="line of sight photographer-VIP, %s" % when))
+            for tr in self.protectors:
+                x, y = tr.at(self.t)
+                ax.add_patch(Circle((x, y), p["protect_radius_m"], fc=colour[tr.agent], ec="black", lw=0.6,
+                                    alpha=0.45, zorder=6))
+            if self.protectors:
+                handles.append(Patch(fc=ROLE_COLOURS["protector"][0], ec="black", lw=0.6, alpha=0.45,
+                                     label="protector blocking disk, r = %g m, %s" % (p["protect_radius_m"], when)))
+            ax.add_patch(Circle((vx, vy), p["camera_range_m"], fill=False, ec="#777777", ls=":", lw=0.9, zorder=2))
+            handles.append(Line2D([], [], color="#777777", ls=":", lw=0.9,
+                                  label="camera range %g m around the VIP, %s" % (p["camera_range_m"], when)))
+        for tr in self.involved:
+            x, y = tr.at(self.t)
+            ax.plot(x, y, marker="X", ms=10, color=FAILURE_COLOUR, mec="white", mew=0.8, zorder=8)
+            if self.collision:
+                ax.add_patch(Circle((x, y), p["collision_distance_m"] / 2, fill=False, ec=FAILURE_COLOUR, lw=1.0,
+                                    zorder=7))
+        if self.failed:
+            handles.append(Line2D([], [], ls="", marker="X", ms=9, color=FAILURE_COLOUR, mec="white",
+                                  label=self.label))
+        if self.collision:
+            handles.append(Line2D([], [], ls="", marker="o", ms=9, mfc="none", mec=FAILURE_COLOUR,
+                                  label="disks of half the collision distance (%g m)" % p["collision_distance_m"]))
+        return handles
+
+    def window(self, tracks):
+        """The close-up: [t - lead, t] and the box around the vehicles that failed the mission in it."""
+        lead = max(10.0, 3 * self.params["exposure_s"])
+        t0 = max(min(tr.t[0] for tr in tracks), self.t - lead)
+        focus = list(self.involved)
+        xs, ys = [], []
+        for tr in focus:
+            wx, wy = tr.between(t0, self.t)
+            x, y = tr.at(self.t)
+            xs += wx + [x]
+            ys += wy + [y]
+        half = max(max(xs) - min(xs), max(ys) - min(ys)) / 2 + 1.5
+        half = max(half, 3.0, 4 * self.params["collision_distance_m"])
+        cx, cy = (max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2
+        return t0, (cx - half, cx + half), (cy - half, cy + half)
+
+
+def axes_in_metres(ax, adjustable="datalim"):
+    ax.set_aspect("equal", adjustable=adjustable)
     ax.set_xlabel("x east (m)")
     ax.set_ylabel("y north (m)")
     ax.xaxis.set_major_locator(MaxNLocator(nbins=8, steps=[1, 2, 2.5, 5, 10]))
     ax.yaxis.set_major_locator(MaxNLocator(nbins=8, steps=[1, 2, 2.5, 5, 10]))
 
-    vehicle_handles = []
-    for tr in tracks:
-        c = colour[tr.agent]
-        lw = 1.8 if tr.role in ("vip", "photographer") else 1.3
-        ax.plot(tr.x, tr.y, color=c, lw=lw, zorder=3, solid_capstyle="round")
-        ax.plot(tr.x[0], tr.y[0], "o", ms=5, mfc="white", mec=c, mew=1.4, zorder=5)
-        ax.plot(tr.x[-1], tr.y[-1], "s", ms=5, color=c, zorder=5)
-        vehicle_handles.append(Line2D([], [], color=c, lw=lw, label=vehicle_label(tr)))
 
-    # The view is the tracks' (with a margin); radii drawn later are clipped to it rather than widen it.
-    ax.margins(0.06)
-    ax.autoscale_view()
-    ax.set_autoscale_on(False)
+def mission(args):
+    tracks = read_tracks(args.poses)
+    outcome = read_outcome(args.outcome)
+    colour = colours(tracks)
+    t_end = max(tr.t[-1] for tr in tracks)
+    t_start = min(tr.t[0] for tr in tracks)
+    snap = Snapshot(outcome, tracks, t_end) if outcome is not None else None
+    close_up = snap is not None and snap.failed and snap.involved
 
-    # Time along the tracks: a dot on every track each `tick_s`, a few of them labelled on the VIP's.
+    if close_up:
+        fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11.5, 5.6), gridspec_kw={"width_ratios": [1.35, 1]})
+    else:
+        fig, ax = plt.subplots(figsize=(7.4, 5.6))
+    axes_in_metres(ax)
+    draw_tracks(ax, tracks, colour, t_start, t_end)
+    freeze_view(ax)
     duration = t_end - t_start
     tick_s = nice_step(duration, 30)
-    label_s = nice_step(duration, 7)
-    label_s = max(label_s, tick_s)
-    for tr in tracks:
-        k0 = math.ceil(tr.t[0] / tick_s)
-        times = [k * tick_s for k in range(int(k0), int(tr.t[-1] / tick_s) + 1)]
-        pts = [tr.at(t) for t in times]
-        if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=2.6, mfc="white", mec=colour[tr.agent],
-                    mew=0.9, zorder=4)
-    # Labels go on the track that travels farthest, skipping any that would land near one already placed.
-    labelled = max(tracks, key=path_length)
-    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    min_gap = 0.07 * max(x1 - x0, y1 - y0)
-    placed = []
-    for k in range(1, int(labelled.t[-1] / label_s) + 1):
-        t = k * label_s
-        if t >= labelled.t[-1] - 0.5 * label_s:
-            break
-        x, y = labelled.at(t)
-        if any(math.hypot(x - px, y - py) < min_gap for px, py in placed):
-            continue
-        placed.append((x, y))
-        ax.annotate("%g s" % t, (x, y), xytext=(4, -9), textcoords="offset points", fontsize=7,
-                    color="#333333", zorder=6,
-                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.75))
+    label_s = max(nice_step(duration, 7), tick_s)
+    labelled = max(tracks, key=path_length)  # the one that travels farthest
+    draw_times(ax, tracks, colour, t_start, t_end, tick_s, label_s, labelled)
 
+    vehicle_handles = [Line2D([], [], color=colour[tr.agent], lw=1.8 if tr.role in ("vip", "photographer") else 1.3,
+                              label=vehicle_label(tr)) for tr in tracks]
     marker_handles = [
-        Line2D([], [], ls="", marker="o", ms=5, mfc="white", mec="#444444", mew=1.4, label="start (t = %g s)" % t_start),
+        Line2D([], [], ls="", marker="o", ms=5, mfc="white", mec="#444444", mew=1.4,
+               label="start (t = %g s)" % t_start),
         Line2D([], [], ls="", marker="s", ms=5, color="#444444", label="end (t = %g s)" % t_end),
         Line2D([], [], ls="", marker="o", ms=2.6, mfc="white", mec="#444444", mew=0.9,
                label="every %g s (times on %s)" % (tick_s, vehicle_label(labelled))),
     ]
-
-    # The instant that matters: the failure, else the end. What the predicate looked at is drawn there only.
     subtitle = ""
-    if outcome is not None:
-        params = {k: float(outcome[k]) for k in ("protect_radius_m", "camera_range_m", "collision_distance_m",
-                                                 "exposure_s")}
-        failed = outcome["outcome"] == "failure"
-        kind = outcome["failure_kind"]
-        t_snap = float(outcome["first_failure_s"]) if failed and outcome["first_failure_s"] else t_end
-        vip = next((tr for tr in tracks if tr.role == "vip"), None)
-        photographer = next((tr for tr in tracks if tr.role == "photographer"), None)
-        protectors = [tr for tr in tracks if tr.role == "protector"]
-        when = "t = %.1f s" % t_snap
-        if failed and "picture" in kind and photographer is not None and vip is not None:
-            xs, ys = photographer.between(t_snap - params["exposure_s"], t_snap)
-            ax.plot(xs, ys, color=FAILURE_COLOUR, lw=5, alpha=0.35, zorder=2, solid_capstyle="round")
-            marker_handles.append(Line2D([], [], color=FAILURE_COLOUR, lw=5, alpha=0.35,
-                                         label="photographer exposed the last %g s" % params["exposure_s"]))
-        if vip is not None and photographer is not None and (not failed or "picture" in kind):
-            (px, py), (vx, vy) = photographer.at(t_snap), vip.at(t_snap)
-            ax.plot([px, vx], [py, vy], color=FAILURE_COLOUR if failed else "#555555", ls="--", lw=1.0, zorder=6)
-            marker_handles.append(Line2D([], [], color=FAILURE_COLOUR if failed else "#555555", ls="--", lw=1.0,
-                                         label="line of sight photographer-VIP, %s" % when))
-            for tr in protectors:
-                x, y = tr.at(t_snap)
-                ax.add_patch(Circle((x, y), params["protect_radius_m"], fc=colour[tr.agent], ec="black", lw=0.6,
-                                    alpha=0.45, zorder=6))
-            if protectors:
-                marker_handles.append(Patch(fc=ROLE_COLOURS["protector"][0], ec="black", lw=0.6, alpha=0.45,
-                                            label="protector blocking disk, r = %g m, %s" %
-                                            (params["protect_radius_m"], when)))
-            ax.add_patch(Circle((vx, vy), params["camera_range_m"], fill=False, ec="#777777", ls=":", lw=0.9,
-                                zorder=2))
-            marker_handles.append(Line2D([], [], color="#777777", ls=":", lw=0.9,
-                                         label="camera range %g m around the VIP, %s" %
-                                         (params["camera_range_m"], when)))
-        if failed:
-            involved = [by_id[v] for v in outcome["vehicles"].split("+") if v in by_id]
-            for tr in involved:
-                x, y = tr.at(t_snap)
-                ax.plot(x, y, marker="X", ms=10, color=FAILURE_COLOUR, mec="white", mew=0.8, zorder=8)
-                if "collision" in kind:
-                    ax.add_patch(Circle((x, y), params["collision_distance_m"] / 2, fill=False,
-                                        ec=FAILURE_COLOUR, lw=0.9, zorder=7))
-            label = "%s at %.1f s: %s" % (kind, t_snap, " + ".join(tr.agent for tr in involved))
-            marker_handles.append(Line2D([], [], ls="", marker="X", ms=9, color=FAILURE_COLOUR, mec="white",
-                                         label=label))
-            if "collision" in kind:
-                marker_handles.append(Line2D([], [], ls="", marker="o", ms=9, mfc="none", mec=FAILURE_COLOUR,
-                                             label="collision distance %g m (circles of half of it)" %
-                                             params["collision_distance_m"]))
-            subtitle = "failure: " + label
-        else:
-            subtitle = "success: no picture, no collision"
-
+    if snap is not None:
+        marker_handles += snap.draw(ax, colour)
+        subtitle = "failure: " + snap.label if snap.failed else "success: no picture, no collision"
     title = args.title or args.poses
     ax.set_title(title + ("\n" + subtitle if subtitle else ""), loc="left")
-    first = ax.legend(handles=vehicle_handles, title="vehicles", loc="upper left", bbox_to_anchor=(1.02, 1.0),
-                      borderaxespad=0.0, frameon=False, alignment="left")
-    ax.add_artist(first)
-    ax.legend(handles=marker_handles, loc="lower left", bbox_to_anchor=(1.02, 0.0), borderaxespad=0.0,
-              frameon=False)
+
+    if close_up:
+        t0, xlim, ylim = snap.window(tracks)
+        axes_in_metres(zoom, adjustable="box")  # square limits: a square close-up, exactly the box
+        zoom.set_xlim(*xlim)
+        zoom.set_ylim(*ylim)
+        zoom.set_autoscale_on(False)
+        draw_tracks(zoom, tracks, colour, t0, snap.t, ends=False)
+        span = snap.t - t0
+        mover = max(snap.involved, key=lambda tr: path_length(tr, t0, snap.t))
+        draw_times(zoom, tracks, colour, t0, snap.t, nice_step(span, 10), nice_step(span, 4), mover)
+        snap.draw(zoom, colour)
+        zoom.set_title("close-up (the box on the left):\nthe %g s up to the %s" % (round(span, 1), snap.kind),
+                       loc="left")
+        marker_handles[2].set_label("every %g s in the overview (times on %s); every %g s in the close-up "
+                                    "(times on %s)" % (tick_s, vehicle_label(labelled), nice_step(span, 10),
+                                                       vehicle_label(mover)))
+        # A box in the overview shows where the close-up is.
+        ax.add_patch(Rectangle((xlim[0], ylim[0]), xlim[1] - xlim[0], ylim[1] - ylim[0],
+                                                  fill=False, ec="#444444", lw=0.8, ls="-", zorder=9))
+        fig.tight_layout()
+        # Below both panels: the vehicles, and beside them what the marks mean.
+        vehicles = fig.legend(handles=vehicle_handles, title="vehicles", loc="upper left", frameon=False,
+                              bbox_to_anchor=(0.06, 0.0), ncol=1 if len(vehicle_handles) <= 5 else 2,
+                              alignment="left")
+        fig.canvas.draw()
+        right = vehicles.get_window_extent().transformed(fig.transFigure.inverted()).x1
+        fig.legend(handles=marker_handles, loc="upper left", bbox_to_anchor=(right + 0.03, 0.0), ncol=2,
+                   frameon=False)
+    else:
+        first = ax.legend(handles=vehicle_handles, title="vehicles", loc="upper left", bbox_to_anchor=(1.02, 1.0),
+                          borderaxespad=0.0, frameon=False, alignment="left")
+        ax.add_artist(first)
+        ax.legend(handles=marker_handles, loc="lower left", bbox_to_anchor=(1.02, 0.0), borderaxespad=0.0,
+                  frameon=False)
     save(fig, args.out)
 
 
