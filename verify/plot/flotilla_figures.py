@@ -387,9 +387,9 @@ def mission(args):
         snap.draw(zoom, colour)
         zoom.set_title("close-up (the box on the left):\nthe %g s up to the %s" % (round(span, 1), snap.kind),
                        loc="left")
-        marker_handles[2].set_label("every %g s in the overview (times on %s); every %g s in the close-up "
-                                    "(times on %s)" % (tick_s, vehicle_label(labelled), nice_step(span, 10),
-                                                       vehicle_label(mover)))
+        marker_handles.insert(3, Line2D([], [], ls="", marker="o", ms=2.6, mfc="white", mec="#444444", mew=0.9,
+                                        label="close-up: every %g s (times on %s)" %
+                                        (nice_step(span, 10), vehicle_label(mover))))
         # A box in the overview shows where the close-up is.
         ax.add_patch(Rectangle((xlim[0], ylim[0]), xlim[1] - xlim[0], ylim[1] - ylim[0],
                                                   fill=False, ec="#444444", lw=0.8, ls="-", zorder=9))
@@ -433,7 +433,7 @@ def estimate(args):
     ax.set_xlabel("trials counted (index order)")
     ax.set_ylabel("P(failure)")
     ax.set_title(args.title or "failure probability estimate", loc="left")
-    ax.legend(loc="best", frameon=True, framealpha=0.9)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)  # clear of the data
     save(fig, args.out)
 
 
