@@ -94,7 +94,8 @@ Status run_figure_script(const std::vector<std::string>& args) {
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return Status();
   if (WIFEXITED(status) && WEXITSTATUS(status) == kMatplotlibMissingExit)
     return Status::error("matplotlib is missing for " + python + ": " + kInstall);
-  const std::string why = last_line(output);
+  std::string why = last_line(output);
+  if (why.starts_with("flotilla figures: ")) why.erase(0, std::strlen("flotilla figures: "));
   return Status::error(
       script + " " + (args.empty() ? std::string() : args.front()) + ": " +
       (why.empty() ? "exited with status " +
