@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "kb/csv.h"
 #include "verify/sil/mission_scoring.h"
 
 namespace flotilla::verify {
@@ -42,11 +43,11 @@ Status write_outcome_csv(const std::string& dir, const std::map<std::string, std
   }
   std::ofstream f(path);
   f << kOutcomeCsvHeader << "\n"
-    << (m.failed ? "failure" : "success") << "," << kind << "," << num(m.first_failure_s) << "," << vehicles
-    << "," << num(m.first_exposure_failure_s) << "," << num(m.first_collision_s) << "," << pairs << ","
-    << num(m.longest_exposure_s) << "," << num(m.min_separation_m) << "," << num(params.protector_radius_m)
-    << "," << num(params.camera_range_m) << "," << num(params.collision_distance_m) << ","
-    << num(params.exposure_s) << "\n";
+    << (m.failed ? "failure" : "success") << "," << kind << "," << num(m.first_failure_s) << ","
+    << csv_cell(vehicles) << "," << num(m.first_exposure_failure_s) << "," << num(m.first_collision_s) << ","
+    << csv_cell(pairs) << "," << num(m.longest_exposure_s) << "," << num(m.min_separation_m) << ","
+    << num(params.protector_radius_m) << "," << num(params.camera_range_m) << ","
+    << num(params.collision_distance_m) << "," << num(params.exposure_s) << "\n";
   if (!f) return Status::error(path + ": cannot write");
   return Status();
 }

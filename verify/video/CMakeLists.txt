@@ -23,6 +23,3 @@ add_library(flotilla_video STATIC
 target_include_directories(flotilla_video PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(flotilla_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
   PRIVATE flotilla_warnings)
-
-add_executable(flotilla-video video_main.cpp)
-target_link_libraries(flotilla-video PRIVATE flotilla_video flotilla_warnings)

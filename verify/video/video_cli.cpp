@@ -233,7 +233,7 @@ int run_video_command(const std::vector<std::string>& args, std::ostream& out, s
       {"analyze", "coverage of the VIP from an overhead video (paper Table III)", run_analyze},
   };
   auto usage = [&](std::ostream& os) {
-    os << "usage: flotilla-video COMMAND [ARGS] (COMMAND --help for its options)\n";
+    os << "usage: flotilla video COMMAND [ARGS] (COMMAND --help for its options)\n";
     for (const auto& c : commands) os << "  " << c.name << "  " << c.summary << "\n";
   };
   if (args.empty()) {

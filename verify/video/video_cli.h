@@ -1,4 +1,4 @@
-// Entry points of `flotilla video render|analyze` (and of the stand-alone `flotilla-video`).
+// Entry points of `flotilla video render|analyze`.
 // Exit codes: 0 success, 1 failure (bad file, nothing to analyze), 2 usage error. --help prints to stdout.
 #pragma once
 
