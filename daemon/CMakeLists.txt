@@ -17,6 +17,7 @@ add_library(flotilla_daemon STATIC
   recorder.cpp
   retrying_platform.cpp
   systemd_notify.cpp
+  truth_channel.cpp
 )
 target_include_directories(flotilla_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flotilla_daemon PUBLIC flotilla_kb flotilla_algorithms flotilla_shell flotilla_sim_hal

@@ -124,6 +124,9 @@ constexpr std::array kKeys = {
               "folder for the KB snapshot and the boot epoch; empty = no persistence"},
     ConfigKey{"record.dir", T::kString, "", 0, 0, "", false, "",
               "SIL recording: poses.csv (true and estimated pose per tick) and deltas.csv here; empty = off"},
+    ConfigKey{"sil.truth_fd", T::kInt, "-1", -1, 1023, "", false, "",
+              "SIL fleets (the launcher): an inherited pipe to which each gossip send writes this vehicle's "
+              "true pose for the verification monitor (truth never enters the knowledge base); -1 = off"},
     ConfigKey{"snapshot.interval_s", T::kDouble, "0", 0, 86400, "s", true, "",
               "also save a snapshot this often (0 = only at stop)"},
     ConfigKey{"log.level", T::kEnum, "info", 0, 0, "", true, "error|warn|info|debug", "log verbosity"},

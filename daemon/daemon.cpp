@@ -140,7 +140,9 @@ Status Daemon::init() {
   battery_ = kb_->handle(prefix + "battery");
   status_ = kb_->handle(prefix + "status");
   time_ = kb_->handle(prefix + "time");
-  truth_ = kb_->handle(prefix + "truth");
+  if (const int64_t fd = config_.integer("sil.truth_fd"); fd >= 0) {
+    if (Status s = TruthChannel::open(static_cast<int>(fd), truth_channel_); !s.ok()) return s;
+  }
 
   if (const std::string dir = config_.text("record.dir"); !dir.empty()) {
     if (Status s = Recorder::open(dir, recorder_); !s.ok()) return s;
@@ -234,11 +236,10 @@ void Daemon::publish_platform_state() {
     kb_->set(status_, static_cast<int64_t>(platform_->status()));
   }
   kb_->set(time_, timer_.now_s());
-  // Simulated vehicles also publish their truth {t, x, y, heading}: the verification monitor scores on it.
+  // A simulated vehicle's truth is kept for the monitor's own channel (send_knowledge()), not the KB.
   const std::optional<hal::Pose> truth = platform_->true_pose();
   if (truth) {
-    kb_->set(truth_, kb::Value(std::vector<double>{timer_.now_s(), truth->position.x(), truth->position.y(),
-                                                   truth->heading_rad}));
+    last_truth_ = TruthRecord{timer_.now_s(), truth->position.x(), truth->position.y(), truth->heading_rad};
   }
   if (recorder_) recorder_->pose(timer_.now_s(), truth, pose);
 }
@@ -262,6 +263,13 @@ bool Daemon::comm_failsafe_engaged(double now_s) {
     log_info("failsafe: peers heard again, algorithm resumed");
   }
   return now_engaged;
+}
+
+// Gossips what changed since the last send and gives the monitor the truth of the same instant.
+void Daemon::send_knowledge(double now_s) {
+  transport_->send(now_s);
+  if (truth_channel_ && last_truth_ && !truth_channel_->write(*last_truth_))
+    log_warn("sil.truth_fd: the monitor's pipe is closed; truth is no longer sent");
 }
 
 void Daemon::tick() {
@@ -291,7 +299,7 @@ void Daemon::tick() {
   }
   // knowledge
   if (transport_ && now >= next_send_s_) {
-    transport_->send(now);
+    send_knowledge(now);
     next_send_s_ = now + send_period_s_;
   }
   if (snapshot_period_s_ > 0 && now >= next_snapshot_s_) {
@@ -369,7 +377,7 @@ std::string Daemon::owned_key_reason(std::string_view key) const {
   const std::string prefix = "agent." + agent_id_ + ".";
   if (!key.starts_with(prefix)) return {};
   const std::string_view rest = key.substr(prefix.size());
-  for (std::string_view owned : {"location", "heading", "speed", "battery", "status", "time", "truth"}) {
+  for (std::string_view owned : {"location", "heading", "speed", "battery", "status", "time"}) {
     if (rest == owned)
       return "this daemon publishes it from the platform every tick; the shell may not write it";
   }
@@ -471,7 +479,7 @@ int Daemon::run() {
   notifier_.notify("STOPPING=1");
   platform_->stop();
   if (transport_) {
-    transport_->send(timer_.now_s());  // last words: the final state
+    send_knowledge(timer_.now_s());  // last words: the final state
     if (lockstep_) lockstep_->finish_sending(transport_->last_sequence_sent());
     transport_->stop();
   }

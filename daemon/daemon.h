@@ -17,6 +17,7 @@
 #include "daemon/recorder.h"
 #include "daemon/shell_server.h"
 #include "daemon/systemd_notify.h"
+#include "daemon/truth_channel.h"
 #include "hal/platform.h"
 #include "kb/gossip_transport.h"
 #include "kb/knowledge_base.h"
@@ -46,6 +47,7 @@ class Daemon {
   Daemon(Config config, std::string config_path, std::vector<std::string> overrides, SignalFlags& flags);
   Status init();
   void tick();
+  void send_knowledge(double now_s);
   void publish_platform_state();
   bool comm_failsafe_engaged(double now_s);
   void reload();
@@ -69,6 +71,8 @@ class Daemon {
   std::unique_ptr<ShellServer> shell_;
   std::unique_ptr<AlgorithmSelector> selector_;
   std::unique_ptr<Recorder> recorder_;
+  std::unique_ptr<TruthChannel> truth_channel_;  // sil.truth_fd
+  std::optional<TruthRecord> last_truth_;        // the true pose of the last tick (SIL platforms only)
   LoopTimer timer_;
   std::optional<LockstepGate> lockstep_;  // loop.lockstep_fd
   SystemdNotifier notifier_;
@@ -82,7 +86,7 @@ class Daemon {
   double next_status_s_ = 0;
   uint64_t stall_at_tick_ = 0;
 
-  kb::KnowledgeBase::Handle location_, heading_, speed_, battery_, status_, time_, truth_;
+  kb::KnowledgeBase::Handle location_, heading_, speed_, battery_, status_, time_;
   std::atomic<double> record_time_s_{0};          // loop clock for rows written from the receive thread
   std::atomic<uint64_t> lockstep_incomplete_{0};  // ticks whose delivery timed out (loop.lockstep_incomplete)
 

@@ -6,6 +6,7 @@ target_link_libraries(flotilla_hal_iface INTERFACE Eigen3::Eigen)
 # Frames (WGS84/ECEF/ENU), guidance controllers, the Null backend and the reopening wrapper: no device I/O.
 add_library(flotilla_hal_core STATIC
   geodesy.cpp
+  guided_drive.cpp
   holonomic_guidance.cpp
   null_platform.cpp
   number_text.cpp

@@ -76,7 +76,7 @@ DroneCanPlatform::DroneCanPlatform(const DroneCanConfig& config, const EnuFrame&
       frame_(frame),
       transport_(std::move(transport)),
       node_(std::move(node)),
-      guidance_(config.guidance) {
+      drive_(config.guidance) {
   node_->subscribe(GnssFix2::kDataTypeId, GnssFix2::kSignature, [this](const Transfer& t) { on_fix(t); });
   node_->subscribe(EscStatus::kDataTypeId, EscStatus::kSignature, [this](const Transfer& t) {
     auto s = decode_esc_status(t.payload);
@@ -113,32 +113,19 @@ void DroneCanPlatform::sense(double now_s) {
   now_s_ = now_s;
   if (lost()) return;  // nothing reaches the bus any more (not even NodeStatus): status says failed
   node_->spin(to_us(now_s), /*timeout_ms=*/0);
-  if (moving_ && !fix_fresh()) {  // failsafe: cannot steer blind
-    guidance_.reset();
-    command(0.0, 0.0);
-  }
+  if (drive_.blind(fix_fresh())) command(0.0, 0.0);
   send_now();
 }
 
 MoveStatus DroneCanPlatform::move_to(const Position& target, double tolerance_m) {
-  if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0 || !fix_fresh() || lost()) {
-    stop();
-    return MoveStatus::kError;
-  }
-  const double dt_s = last_move_s_ < 0.0 ? 0.0 : now_s_ - last_move_s_;
-  last_move_s_ = now_s_;
-  const GuidanceOutput out = guidance_.update(pose_, target, tolerance_m, dt_s);
-  const auto& cmd = std::get<SurgeYawCommand>(out.command);
-  command(cmd.surge_mps, cmd.yaw_rate_rps);
+  const GuidedDrive::Step step = drive_.move_to(pose_, target, tolerance_m, now_s_, fix_fresh() && !lost());
+  command(step.command.surge_mps, step.command.yaw_rate_rps);
   send_now();
-  moving_ = !out.arrived;
-  return out.arrived ? MoveStatus::kArrived : MoveStatus::kMoving;
+  return step.status;
 }
 
 void DroneCanPlatform::stop() {
-  guidance_.reset();
-  moving_ = false;
-  last_move_s_ = -1.0;
+  drive_.stop();
   command(0.0, 0.0);
   send_now();
 }
@@ -180,7 +167,7 @@ uint32_t DroneCanPlatform::status() const {
   uint32_t s = kStatusOk;
   if (!fix_fresh()) s |= kStatusReducedSensing;
   if (send_failed_) s |= kStatusReducedMovement;
-  if (moving_) s |= kStatusMoving;
+  if (drive_.moving()) s |= kStatusMoving;
   return s;
 }
 

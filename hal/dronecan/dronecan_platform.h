@@ -17,6 +17,7 @@
 #include "hal/dronecan/gnss_fix2.h"
 #include "hal/dronecan/node.h"
 #include "hal/geodesy.h"
+#include "hal/guided_drive.h"
 #include "hal/platform.h"
 #include "hal/result.h"
 #include "hal/surface_guidance.h"
@@ -102,13 +103,11 @@ class DroneCanPlatform final : public Platform {
   EnuFrame frame_;
   std::unique_ptr<FrameTransport> transport_;
   std::unique_ptr<Node> node_;
-  SurfaceGuidance guidance_;
+  GuidedDrive drive_;
   Pose pose_;
   std::optional<double> fix_s_;
   std::optional<double> battery_v_;
   double now_s_ = 0.0;
-  double last_move_s_ = -1.0;
-  bool moving_ = false;
   bool send_failed_ = false;
   EscRawCommand esc_;
   std::optional<ActuatorArrayCommand> rudder_;

@@ -79,7 +79,7 @@ Navio2Platform::Navio2Platform(const Navio2Config& config, const EnuFrame& frame
       out_a_(std::move(a)),
       out_b_(std::move(b)),
       battery_(RcioAdc(config.adc_root), config.battery),
-      guidance_(config.guidance) {}
+      drive_(config.guidance) {}
 
 Navio2Platform::~Navio2Platform() {
   command(0.0, 0.0);
@@ -111,10 +111,7 @@ void Navio2Platform::sense(double now_s) {
     auto b = battery_.read();
     battery_reading_ = b.ok() ? std::optional<BatteryReading>(b.value()) : std::nullopt;
   }
-  if (moving_ && !fix_fresh()) {  // failsafe: cannot steer blind
-    guidance_.reset();
-    command(0.0, 0.0);
-  }
+  if (drive_.blind(fix_fresh())) command(0.0, 0.0);
   write_pulses();
 }
 
@@ -123,25 +120,15 @@ bool Navio2Platform::fix_fresh() const {
 }
 
 MoveStatus Navio2Platform::move_to(const Position& target, double tolerance_m) {
-  if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0 || !fix_fresh() ||
-      !lost_.empty()) {
-    stop();
-    return MoveStatus::kError;
-  }
-  const double dt_s = last_move_s_ < 0.0 ? 0.0 : now_s_ - last_move_s_;
-  last_move_s_ = now_s_;
-  const GuidanceOutput out = guidance_.update(pose_, target, tolerance_m, dt_s);
-  const auto& cmd = std::get<SurgeYawCommand>(out.command);
-  command(cmd.surge_mps, cmd.yaw_rate_rps);
+  const GuidedDrive::Step step =
+      drive_.move_to(pose_, target, tolerance_m, now_s_, fix_fresh() && lost_.empty());
+  command(step.command.surge_mps, step.command.yaw_rate_rps);
   write_pulses();
-  moving_ = !out.arrived;
-  return out.arrived ? MoveStatus::kArrived : MoveStatus::kMoving;
+  return step.status;
 }
 
 void Navio2Platform::stop() {
-  guidance_.reset();
-  moving_ = false;
-  last_move_s_ = -1.0;
+  drive_.stop();
   command(0.0, 0.0);
   write_pulses();
 }
@@ -180,7 +167,7 @@ uint32_t Navio2Platform::status() const {
   if (!lost_.empty()) return kStatusFailed;
   uint32_t s = kStatusOk;
   if (!fix_fresh() || !battery_reading_) s |= kStatusReducedSensing;
-  if (moving_) s |= kStatusMoving;
+  if (drive_.moving()) s |= kStatusMoving;
   return s;
 }
 

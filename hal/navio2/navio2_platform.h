@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "hal/geodesy.h"
+#include "hal/guided_drive.h"
 #include "hal/navio2/rcio_adc.h"
 #include "hal/navio2/spi_device.h"
 #include "hal/navio2/sysfs_pwm.h"
@@ -104,14 +105,12 @@ class Navio2Platform final : public Platform {
   std::unique_ptr<SysfsPwm> out_a_;  // thrust or left
   std::unique_ptr<SysfsPwm> out_b_;  // rudder or right
   BatteryMonitor battery_;
-  SurfaceGuidance guidance_;
+  GuidedDrive drive_;
   std::optional<BatteryReading> battery_reading_;
   double last_battery_s_ = -1e9;
   Pose pose_;
   std::optional<double> fix_s_;
   double now_s_ = 0.0;
-  double last_move_s_ = -1.0;
-  bool moving_ = false;
   std::string lost_;
   double thrust_us_ = 0.0;
   double rudder_us_ = 0.0;

@@ -45,7 +45,7 @@ Result<std::unique_ptr<PlatypusPlatform>> PlatypusPlatform::create(const Platypu
 }
 
 PlatypusPlatform::PlatypusPlatform(const PlatypusConfig& config, const EnuFrame& frame)
-    : config_(config), frame_(frame), link_(config.link), guidance_(config.guidance) {
+    : config_(config), frame_(frame), link_(config.link), drive_(config.guidance) {
   command(0.0, 0.0);
 }
 
@@ -66,12 +66,7 @@ void PlatypusPlatform::sense(double now_s) {
     have_pose_ = true;
   }
   if (const auto& compass = t.heading_deg()) pose_.heading_rad = wrap_pi(deg_to_rad(90.0 - *compass));
-  if (!fix_fresh() || link_.board_silent(now_s)) {
-    if (moving_) {  // failsafe: cannot steer blind
-      guidance_.reset();
-      command(0.0, 0.0);
-    }
-  }
+  if (drive_.blind(fix_fresh() && !link_.board_silent(now_s))) command(0.0, 0.0);
   send_now();
 }
 
@@ -81,25 +76,15 @@ bool PlatypusPlatform::fix_fresh() const {
 }
 
 MoveStatus PlatypusPlatform::move_to(const Position& target, double tolerance_m) {
-  if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0 || !fix_fresh() ||
-      link_.board_silent(now_s_)) {
-    stop();
-    return MoveStatus::kError;
-  }
-  const double dt_s = last_move_s_ < 0.0 ? 0.0 : now_s_ - last_move_s_;
-  last_move_s_ = now_s_;
-  const GuidanceOutput out = guidance_.update(pose_, target, tolerance_m, dt_s);
-  const auto& cmd = std::get<SurgeYawCommand>(out.command);
-  command(cmd.surge_mps, cmd.yaw_rate_rps);
+  const GuidedDrive::Step step =
+      drive_.move_to(pose_, target, tolerance_m, now_s_, fix_fresh() && !link_.board_silent(now_s_));
+  command(step.command.surge_mps, step.command.yaw_rate_rps);
   send_now();
-  moving_ = !out.arrived;
-  return out.arrived ? MoveStatus::kArrived : MoveStatus::kMoving;
+  return step.status;
 }
 
 void PlatypusPlatform::stop() {
-  guidance_.reset();
-  moving_ = false;
-  last_move_s_ = -1.0;
+  drive_.stop();
   command(0.0, 0.0);
   send_now();
 }
@@ -132,7 +117,7 @@ uint32_t PlatypusPlatform::status() const {
   if (!link_.connected() || link_.board_silent(now_s_)) return kStatusFailed;
   uint32_t s = kStatusOk;
   if (!fix_fresh()) s |= kStatusReducedSensing;
-  if (moving_) s |= kStatusMoving;
+  if (drive_.moving()) s |= kStatusMoving;
   return s;
 }
 

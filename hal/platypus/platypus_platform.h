@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "hal/geodesy.h"
+#include "hal/guided_drive.h"
 #include "hal/platform.h"
 #include "hal/platypus/lutra_link.h"
 #include "hal/result.h"
@@ -77,12 +78,10 @@ class PlatypusPlatform final : public Platform {
   PlatypusConfig config_;
   EnuFrame frame_;
   LutraLink link_;
-  SurfaceGuidance guidance_;
+  GuidedDrive drive_;
   Pose pose_;
   bool have_pose_ = false;
   double now_s_ = 0.0;
-  double last_move_s_ = -1.0;
-  bool moving_ = false;
   bool was_connected_ = false;
   std::string command_line_;
 };

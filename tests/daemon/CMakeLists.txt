@@ -1,7 +1,7 @@
 flotilla_add_test(daemon_tests
   SOURCES config_test.cpp config_doc_test.cpp loop_timer_test.cpp lockstep_gate_test.cpp algorithm_selector_test.cpp
     log_test.cpp
-    hardware_wiring_test.cpp
+    hardware_wiring_test.cpp truth_channel_test.cpp
   LIBS flotilla_daemon)
 target_compile_definitions(daemon_tests PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

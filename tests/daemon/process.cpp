@@ -5,16 +5,20 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 namespace flotilla::testing {
 
@@ -72,16 +76,72 @@ std::string Process::log() const {
   return buf.str();
 }
 
-uint16_t free_udp_port() {
-  int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+namespace {
+
+// Binds a UDP socket to 127.0.0.1:0 and returns it (or -1) with the port the kernel chose.
+int probe_udp_port(uint16_t& port) {
+  int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a));
   socklen_t len = sizeof(a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
+  if (fd < 0 || ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0 ||
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+    if (fd >= 0) ::close(fd);
+    return -1;
+  }
+  port = ntohs(a.sin_port);
+  return fd;
+}
+
+}  // namespace
+
+uint16_t free_udp_port() {
+  // ctest runs the tests of this binary in parallel processes, and a port one test has just released for
+  // its daemon to bind may be the kernel's next pick for another test: the two daemons then fight over it
+  // (a test once waited on a shell that was another test's daemon). Ports handed out in the last two
+  // minutes, by any process, are listed in one locked file and never handed out again.
+  constexpr int64_t kReuseAfterS = 120;
+  const char* const kRegistry = "/tmp/flotilla-test-ports";
+  const int lock = ::open(kRegistry, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (lock >= 0) ::flock(lock, LOCK_EX);
+  const int64_t now = static_cast<int64_t>(::time(nullptr));
+  std::vector<std::pair<uint16_t, int64_t>> recent;
+  if (lock >= 0) {
+    std::string text;
+    char buf[4096];
+    for (ssize_t n; (n = ::pread(lock, buf, sizeof(buf), static_cast<off_t>(text.size()))) > 0;)
+      text.append(buf, static_cast<size_t>(n));
+    std::istringstream lines(text);
+    unsigned port = 0;
+    int64_t at = 0;
+    while (lines >> port >> at) {
+      if (now - at < kReuseAfterS) recent.emplace_back(static_cast<uint16_t>(port), at);
+    }
+  }
+  std::vector<int> held;  // probes that landed on a listed port stay bound, so the next probe differs
+  uint16_t port = 0;
+  for (int attempts = 0; attempts < 1000; ++attempts) {
+    const int fd = probe_udp_port(port);
+    if (fd < 0) continue;
+    const bool listed =
+        std::any_of(recent.begin(), recent.end(), [&](const auto& r) { return r.first == port; });
+    if (!listed) {
+      ::close(fd);
+      break;
+    }
+    held.push_back(fd);
+  }
+  for (int fd : held) ::close(fd);
+  if (lock >= 0) {
+    recent.emplace_back(port, now);
+    std::string text;
+    for (const auto& [p, at] : recent) text += std::to_string(p) + " " + std::to_string(at) + "\n";
+    if (::ftruncate(lock, 0) == 0) (void)!::pwrite(lock, text.data(), text.size(), 0);
+    ::flock(lock, LOCK_UN);
+    ::close(lock);
+  }
+  return port;
 }
 
 std::optional<std::string> udp_request(uint16_t port, const std::string& request, int timeout_ms) {

@@ -32,7 +32,8 @@ class Process {
   std::string log_path_;
 };
 
-/// A UDP port free on 127.0.0.1 right now (bound then released).
+/// A UDP port free on 127.0.0.1 right now (bound then released), and not handed out by this function to
+/// any process in the last two minutes (/tmp/flotilla-test-ports).
 uint16_t free_udp_port();
 
 /// Sends `request` to 127.0.0.1:`port` and returns the reply, or nullopt after `timeout_ms`.

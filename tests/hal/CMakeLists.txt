@@ -1,6 +1,7 @@
 flotilla_add_test(hal_core_test
   SOURCES
     geodesy_test.cpp
+    guided_drive_test.cpp
     holonomic_guidance_test.cpp
     null_platform_test.cpp
     number_text_test.cpp

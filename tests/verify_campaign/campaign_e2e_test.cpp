@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/test_files.h"
 #include "verify/campaign/trial_record.h"
 
 namespace flotilla::verify {
@@ -159,12 +160,7 @@ TEST(CampaignE2e, ResumesAfterSigkill) {
   EXPECT_EQ(results(whole), all);
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using flotilla::testing::file_text;
 
 std::string first_line(const std::string& path) {
   std::ifstream f(path);

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/test_files.h"
 #include "verify/campaign/campaign_params.h"
 #include "verify/campaign/campaign_summary.h"
 #include "verify/campaign/shard_merge.h"
@@ -21,11 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string temp_dir(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("flotilla-campaign-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
+  return flotilla::testing::make_temp_dir("campaign-" + name);
 }
 
 TrialRecord row(uint64_t trial, TrialOutcome outcome, double x = 1.5) {
@@ -48,12 +45,7 @@ TrialRecord row(uint64_t trial, TrialOutcome outcome, double x = 1.5) {
   return r;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using flotilla::testing::file_text;
 
 // Tests that a row survives format -> read unchanged, infinities and the empty first_failure_s included.
 TEST(TrialRecord, RoundTripsThroughCsv) {
@@ -115,7 +107,7 @@ TEST(TrialRecord, TornLastLineIsIgnoredAndTruncated) {
 TEST(TrialRecord, MalformedLineNamesFileLineAndColumn) {
   const std::string dir = temp_dir("malformed"), path = dir + "/trials.csv";
   ASSERT_TRUE(write_trials_csv(path, {"x", "mode"}, {row(0, TrialOutcome::kSuccess)}).ok());
-  std::string text = slurp(path);
+  std::string text = file_text(path);
   text.replace(text.find("success"), 7, "maybe");
   std::ofstream(path) << text;
   TrialTable t;
@@ -128,7 +120,7 @@ TEST(TrialRecord, MalformedLineNamesFileLineAndColumn) {
 TEST(TrialRecord, FailureCellIsPictureOrCollision) {
   const std::string dir = temp_dir("failure_cell"), path = dir + "/trials.csv";
   ASSERT_TRUE(write_trials_csv(path, {"x", "mode"}, {row(0, TrialOutcome::kFailure)}).ok());
-  std::string text = slurp(path);
+  std::string text = file_text(path);
   text.replace(text.find(",collision,"), 11, ",crash,");
   std::ofstream(path) << text;
   TrialTable t;
@@ -143,7 +135,7 @@ TEST(TrialRecord, FailureCellIsPictureOrCollision) {
 TEST(TrialRecord, IndexAndNumberCellsAreReadWhole) {
   const std::string dir = temp_dir("cells"), path = dir + "/trials.csv";
   ASSERT_TRUE(write_trials_csv(path, {"x", "mode"}, {row(0, TrialOutcome::kSuccess)}).ok());
-  const std::string good = slurp(path);
+  const std::string good = file_text(path);
   const size_t row_at = good.find('\n') + 1;
   const std::string rest = good.substr(good.find(",1.5", row_at));  // from the first input on
   const std::pair<std::string, std::string> bad_rows[] = {

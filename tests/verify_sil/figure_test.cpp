@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/test_files.h"
 #include "verify/sil/figure_script.h"
 #include "verify/sil/outcome_file.h"
 #include "verify/sil/trajectory_plot.h"
@@ -18,19 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string temp_dir(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("flotilla-figure-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
-}
+using flotilla::testing::file_text;
 
-std::string file_text(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+std::string temp_dir(const std::string& name) {
+  return flotilla::testing::make_temp_dir("figure-" + name);
 }
 
 // Expects BASE.svg (XML) and BASE.png (a PNG signature) to exist and hold a drawing.

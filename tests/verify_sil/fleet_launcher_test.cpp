@@ -11,12 +11,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/test_files.h"
+
 namespace flotilla::verify {
 namespace {
 
 std::string temp_dir() {
-  char tmpl[] = "/tmp/flotilla-launcher-XXXXXX";
-  return mkdtemp(tmpl);
+  return flotilla::testing::make_temp_dir("launcher");
 }
 
 // Three holding quadcopters, 20 simulated seconds: vip, photographer in range, a protector between them.
@@ -80,6 +81,27 @@ TEST(FleetLauncher, StartHandshakeRunsEveryVehicleFromTimeZero) {
   for (const VehicleResult& v : r.vehicles) {
     EXPECT_TRUE(v.knows_everyone) << v.id;
     EXPECT_GE(v.ticks + v.overruns * 5, 190u) << v.id << ": started late or skipped most ticks";
+  }
+  cleanup(dir);
+}
+
+// Tests that ground truth reaches the monitor on its own channel and nowhere else: the mission is scored
+// from every vehicle's truth samples, while no vehicle sent or received a `.truth` record, so an algorithm
+// asking its knowledge base for another vehicle's truth (agent.vip.truth) gets nothing.
+TEST(FleetLauncher, TruthReachesOnlyTheMonitor) {
+  const std::string dir = temp_dir();
+  const Scenario s = mini_scenario();
+  MissionResult r;
+  ASSERT_TRUE(
+      run_mission(s, resolve(s), LaunchOptions{FLOTILLAD_PATH, dir + "/m", true, 0, nullptr}, r).ok());
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.outcome.has_value());
+  for (const char* id : {"vip", "cam", "guard"}) {
+    // One sample per gossip send: 20 s at the default send.hz of 5, and the last words.
+    EXPECT_GE(r.truth_samples[id], 95u) << id;
+    const std::string deltas = flotilla::testing::file_text(dir + "/m/" + id + "/deltas.csv");
+    ASSERT_NE(deltas.find("agent.vip.location"), std::string::npos) << id << ": gossip was recorded";
+    EXPECT_EQ(deltas.find(".truth"), std::string::npos) << id << " sent or received truth";
   }
   cleanup(dir);
 }

@@ -12,21 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/test_files.h"
 namespace {
 
 std::string run(const std::string& cmd, int* code) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
-  *code = WEXITSTATUS(pclose(p));
-  return out;
+  return flotilla::testing::run_shell(cmd, code);
 }
 
 std::string temp_dir() {
-  char tmpl[] = "/tmp/flotilla-sil-video-XXXXXX";
-  return mkdtemp(tmpl);
+  return flotilla::testing::make_temp_dir("sil-video");
 }
 
 std::vector<std::string> split(const std::string& line) {

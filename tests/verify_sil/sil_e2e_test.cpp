@@ -16,28 +16,17 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/test_files.h"
 namespace {
 
-std::string run(const std::string& cmd, int* code) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
-  *code = WEXITSTATUS(pclose(p));
-  return out;
-}
+using flotilla::testing::file_text;
 
-std::string file_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+std::string run(const std::string& cmd, int* code) {
+  return flotilla::testing::run_shell(cmd, code);
 }
 
 std::string temp_dir() {
-  char tmpl[] = "/tmp/flotilla-sil-XXXXXX";
-  return mkdtemp(tmpl);
+  return flotilla::testing::make_temp_dir("sil");
 }
 
 // A small 3-vehicle scenario so the test runs in a few seconds.

@@ -7,26 +7,15 @@
 namespace flotilla::video {
 namespace {
 
-// Tests that the distance to a segment uses the nearest end point beyond the segment's ends.
-TEST(GeometryTest, DistanceBeyondTheEndIsToTheEndPoint) {
-  EXPECT_DOUBLE_EQ(distance_to_segment({13, 4}, {0, 0}, {10, 0}), 5.0);
-  EXPECT_DOUBLE_EQ(distance_to_segment({5, 2}, {0, 0}, {10, 0}), 2.0);
-}
-
-// Tests that a disk straddling the middle of the segment blocks it and one beside it does not.
-TEST(GeometryTest, DiskAcrossTheSegmentBlocks) {
-  EXPECT_TRUE(segment_blocked_by_disk({0, 0}, {10, 0}, {5, 1.4}, 1.5));
-  EXPECT_FALSE(segment_blocked_by_disk({0, 0}, {10, 0}, {5, 1.6}, 1.5));
-}
-
-// Tests that a disk behind the VIP (beyond the segment's end) does not block the line of sight.
-TEST(GeometryTest, DiskBehindTheEndDoesNotBlock) {
-  EXPECT_FALSE(segment_blocked_by_disk({0, 0}, {10, 0}, {12, 0}, 1.5));
-}
-
-// Tests that a disk exactly touching the segment counts as blocking.
-TEST(GeometryTest, TouchingCountsAsBlocked) {
-  EXPECT_TRUE(segment_blocked_by_disk({0, 0}, {10, 0}, {5, 2}, 2.0));
+// Tests that a disk across the middle of the sight line blocks it, one beside it or behind the VIP does not,
+// and that a tangent disk does (closed disks, unlike the onboard test's open ones).
+TEST(GeometryTest, ClosedDisksBlock) {
+  const Point2 photographer{0, 0}, vip{10, 0};
+  const std::vector<Point2> across = {{5, 1.4}}, beside = {{5, 1.6}}, behind = {{12, 0}}, tangent = {{5, 2}};
+  EXPECT_TRUE(line_of_sight_blocked(photographer, vip, across, 1.5));
+  EXPECT_FALSE(line_of_sight_blocked(photographer, vip, beside, 1.5));
+  EXPECT_FALSE(line_of_sight_blocked(photographer, vip, behind, 1.5));
+  EXPECT_TRUE(line_of_sight_blocked(photographer, vip, tangent, 2.0));
 }
 
 // Tests that any one protector suffices and that no protectors never block.

@@ -55,7 +55,7 @@ int64_t mono_ns() {
 // so ports handed out recently are never reused, and a probe that lands on one is closed at once rather than
 // held (holding it would make that mission's daemon fail to bind). Everything in this process that binds
 // port 0 for a mission goes through here.
-Status allocate_ports(size_t count, const std::string& domain, bool lockstep, std::vector<uint16_t>& ports,
+Status allocate_ports(size_t count, const std::string& domain, std::vector<uint16_t>& ports,
                       std::unique_ptr<FleetMonitor>& monitor) {
   static std::mutex mutex;
   static std::deque<uint16_t> recent;  // the last kRecent ports handed out by this process
@@ -71,7 +71,7 @@ Status allocate_ports(size_t count, const std::string& domain, bool lockstep, st
   for (int attempts = 0; !monitor; ++attempts) {
     if (attempts > 1000) return Status::error("monitor: cannot bind a loopback UDP port not in use");
     std::unique_ptr<FleetMonitor> m;
-    if (Status s = FleetMonitor::create(domain, 0, lockstep, m); !s.ok())
+    if (Status s = FleetMonitor::create(domain, 0, m); !s.ok())
       return Status::error("monitor: " + s.message());
     if (!is_recent(m->port())) monitor = std::move(m);
   }
@@ -136,7 +136,8 @@ struct Child {
   int exit_code = -1;
   NotifyEndpoint notify;
   UniqueFd epoch_read,
-      epoch_write;  // the start handshake's socket pair (loop.epoch_fd = kEpochFd in the child)
+      epoch_write;       // the start handshake's socket pair (loop.epoch_fd = kEpochFd in the child)
+  UniqueFd truth_write;  // the write end of the truth pipe (sil.truth_fd = kTruthFd in the child)
 };
 
 // Waits up to 50 ms for sd_notify messages from the children; sets `flag` on each child whose message holds
@@ -160,10 +161,11 @@ size_t await_notify(std::vector<Child>& children, std::string_view marker, bool 
   return newly;
 }
 
-// The child's fds for loop.epoch_fd and loop.lockstep_fd. The gate's own fd is kept at or above
-// kGateSourceMinFd so that placing the epoch at 3 can never overwrite it.
+// The child's fds for loop.epoch_fd, loop.lockstep_fd and sil.truth_fd. The gate's and the truth pipe's own
+// fds are kept at or above kGateSourceMinFd so that placing the epoch at 3 can never overwrite them.
 constexpr int kEpochFd = 3;
 constexpr int kGateFd = 4;
+constexpr int kTruthFd = 5;
 constexpr int kGateSourceMinFd = 10;
 
 extern "C" char** environ;
@@ -202,6 +204,7 @@ pid_t spawn(const std::string& flotillad, const Child& c, int gate_fd) {
     ::_exit(126);
   }
   if (gate_fd >= 0 && ::dup2(gate_fd, kGateFd) != kGateFd) ::_exit(126);
+  if (::dup2(c.truth_write.get(), kTruthFd) != kTruthFd) ::_exit(126);
   ::execve(argv[0], const_cast<char* const*>(argv), env.data());
   ::_exit(127);
 }
@@ -291,8 +294,6 @@ constexpr int kMaxLaunchAttempts = 3;
 // Wall time from the epoch's announcement to tick 0: long enough for every daemon to wake from its read and
 // sleep until the epoch, even on a loaded machine (a daemon that wakes later joins at the next tick).
 constexpr int64_t kEpochLeadNs = 50'000'000;
-// Wall time the monitor waits, once the fleet has stopped, for datagrams still in the kernel.
-constexpr int kMonitorCompleteWaitMs = 2000;
 
 void stop_children(std::vector<Child>& children) {
   for (Child& c : children) {
@@ -307,9 +308,7 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
   fleet = Fleet{};
   std::vector<uint16_t> ports;
   const std::string domain = mission_domain(scenario.domain);
-  if (Status s = allocate_ports(vehicles.size() * 2, domain, scenario.lockstep, ports, fleet.monitor);
-      !s.ok())
-    return s;
+  if (Status s = allocate_ports(vehicles.size() * 2, domain, ports, fleet.monitor); !s.ok()) return s;
   std::vector<Child>& children = fleet.children;
   children.resize(vehicles.size());
   for (size_t i = 0; i < vehicles.size(); ++i) {
@@ -329,6 +328,13 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
       return Status::error(std::string("socketpair: ") + std::strerror(errno));
     c.epoch_read.reset(pair[0]);
     c.epoch_write.reset(pair[1]);
+    // Ground truth goes to the monitor on a pipe of its own, not through the knowledge base.
+    int truth[2];
+    if (::pipe2(truth, O_CLOEXEC) != 0) return Status::error(std::string("pipe2: ") + std::strerror(errno));
+    UniqueFd truth_read(truth[0]), truth_write(truth[1]);
+    c.truth_write.reset(::fcntl(truth_write.get(), F_DUPFD_CLOEXEC, kGateSourceMinFd));
+    if (!c.truth_write) return Status::error(std::string("truth pipe: fcntl: ") + std::strerror(errno));
+    if (Status s = fleet.monitor->add_truth_pipe(c.id, std::move(truth_read)); !s.ok()) return s;
   }
   for (size_t i = 0; i < vehicles.size(); ++i) {
     Child& c = children[i];
@@ -357,6 +363,7 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
     conf["sim.time_scale"] = std::to_string(scenario.time_scale);
     conf["loop.epoch_fd"] = std::to_string(kEpochFd);  // tick 0 comes from the start handshake
     if (scenario.lockstep) conf["loop.lockstep_fd"] = std::to_string(kGateFd);
+    conf["sil.truth_fd"] = std::to_string(kTruthFd);
     if (options.record) conf["record.dir"] = c.dir;
     std::ofstream f(c.dir + "/flotillad.conf");
     f << "# generated by flotilla sil from " << scenario.path << "\n";
@@ -379,7 +386,8 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
   if (Status s = fleet.monitor->start(); !s.ok()) return Status::error("monitor: " + s.message());
   for (Child& c : children) {
     c.pid = spawn(options.flotillad, c, fleet.lockstep ? fleet.lockstep->fd.get() : -1);
-    c.epoch_read.reset();  // the child has its copy
+    c.epoch_read.reset();   // the child has its copies
+    c.truth_write.reset();  // and the monitor sees the pipe's end once the child has exited
   }
 
   // Wait until every daemon says it is initialised (sockets bound, platform and algorithm built).
@@ -574,16 +582,7 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
     result.ticks += result.vehicles[i].ticks;
     result.overruns += result.vehicles[i].overruns;
   }
-  (void)monitor->receive();  // the last words
-  if (fleet.lockstep && !failed) {
-    // Every datagram every daemon sent must be in: a sample lost in the kernel would score another mission.
-    const std::vector<kb::DeliveryLimit> sent = fleet.lockstep->gate.sent_so_far();
-    if (!monitor->receive_through(sent, kMonitorCompleteWaitMs)) {
-      failed = true;
-      result.error = "monitor: gossip datagrams the vehicles sent did not all arrive within " +
-                     std::to_string(kMonitorCompleteWaitMs) + " ms: truth samples lost";
-    }
-  }
+  (void)monitor->receive();  // the last words: truth pipes read to their end
   result.monitor_drops = monitor->kernel_drops();
   monitor->stop();
 
@@ -613,12 +612,6 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
           " ticks went on without all of the previous tick's gossip (lockstep delivery timed out): "
           "not reproducible";
     }
-  }
-  if (result.ok && result.monitor_drops > 0) {
-    // Lost truth samples would score a different mission than the one that ran: not a result.
-    result.ok = false;
-    result.error = "monitor: the kernel dropped " + std::to_string(result.monitor_drops) +
-                   " gossip datagrams (receive buffer full): truth samples lost";
   }
   if (result.ok && result.sim_seconds < scenario.duration_s) {
     result.ok = false;

@@ -46,7 +46,8 @@ struct MissionResult {
   std::optional<algorithms::MissionOutcome> outcome;
   uint64_t ticks = 0, overruns = 0;             ///< summed over vehicles
   std::map<std::string, size_t> truth_samples;  ///< truth samples the monitor received, per vehicle id
-  uint64_t monitor_drops = 0;  ///< gossip datagrams the monitor's socket dropped (any makes the mission fail)
+  uint64_t monitor_drops =
+      0;  ///< gossip datagrams the monitor's socket dropped (only its pacing view: truth has its own pipe)
   /// truth_digest() of every truth sample received: in lockstep the same binaries, scenario, seed and trial
   /// give the same digest (docs/VERIFY.md, "Deterministic trials").
   std::string digest;

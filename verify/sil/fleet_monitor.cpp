@@ -1,9 +1,16 @@
 #include "verify/sil/fleet_monitor.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "daemon/truth_channel.h"
+
 namespace flotilla::verify {
 
-Status FleetMonitor::create(const std::string& domain, uint16_t port, bool lockstep,
-                            std::unique_ptr<FleetMonitor>& out) {
+Status FleetMonitor::create(const std::string& domain, uint16_t port, std::unique_ptr<FleetMonitor>& out) {
   std::unique_ptr<FleetMonitor> m(new FleetMonitor());
   m->kb_ = std::make_unique<kb::KnowledgeBase>(kb::writer_id_for("monitor"));
   kb::TransportConfig tc;
@@ -13,21 +20,7 @@ Status FleetMonitor::create(const std::string& domain, uint16_t port, bool locks
   tc.port = port;
   tc.warn_unauthenticated = false;  // a loopback-only listener of the launcher's own fleet
   tc.receive_thread = false;        // receive() from the launcher's thread: no wake-up per datagram
-  tc.lockstep = lockstep;
   if (Status s = kb::GossipTransport::create(*m->kb_, tc, m->transport_); !s.ok()) return s;
-  FleetMonitor* self = m.get();
-  m->transport_->set_observer([self](kb::GossipTransport::RecordEvent event, const kb::Record& r) {
-    // Stale copies count too: loopback may reorder two datagrams of one vehicle, and the older sample is
-    // still a sample.
-    if (event == kb::GossipTransport::RecordEvent::kSent || !r.key.starts_with("agent.") ||
-        !r.key.ends_with(".truth"))
-      return;
-    const auto* v = std::get_if<std::vector<double>>(&r.value);
-    if (v == nullptr || v->size() != 4) return;
-    const std::string id = r.key.substr(6, r.key.size() - 6 - 6);
-    std::lock_guard<std::mutex> guard(self->mutex_);
-    self->truth_[id].push_back(TruthSample{(*v)[0], (*v)[1], (*v)[2], (*v)[3]});
-  });
   out = std::move(m);
   return Status();
 }
@@ -44,12 +37,42 @@ void FleetMonitor::stop() {
   if (transport_) transport_->stop();
 }
 
-size_t FleetMonitor::receive() {
-  return transport_->receive_pending();
+Status FleetMonitor::add_truth_pipe(const std::string& id, UniqueFd pipe) {
+  const int flags = ::fcntl(pipe.get(), F_GETFL);
+  if (flags < 0 || ::fcntl(pipe.get(), F_SETFL, flags | O_NONBLOCK) != 0)
+    return Status::error("truth pipe of " + id + ": fcntl: " + std::strerror(errno));
+  truth_pipes_.push_back(TruthPipe{id, std::move(pipe), {}});
+  return Status();
 }
 
-bool FleetMonitor::receive_through(std::span<const kb::DeliveryLimit> sent, int wait_ms) {
-  return transport_->receive_through(sent, 0.0, wait_ms);
+void FleetMonitor::read_truth_pipes() {
+  std::vector<daemon::TruthRecord> records;
+  for (TruthPipe& p : truth_pipes_) {
+    if (!p.fd) continue;
+    char buf[4096];
+    for (;;) {
+      const ssize_t n = ::read(p.fd.get(), buf, sizeof(buf));
+      if (n > 0) {
+        p.pending.append(buf, static_cast<size_t>(n));
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n == 0) p.fd.reset();  // every writer has exited: nothing more can come
+      break;                     // EAGAIN: nothing waiting now
+    }
+    records.clear();
+    daemon::take_truth_records(p.pending, records);
+    if (records.empty()) continue;
+    std::lock_guard<std::mutex> guard(mutex_);
+    std::vector<TruthSample>& track = truth_[p.id];
+    for (const daemon::TruthRecord& r : records)
+      track.push_back(TruthSample{r.t_s, r.x_m, r.y_m, r.heading_rad});
+  }
+}
+
+size_t FleetMonitor::receive() {
+  read_truth_pipes();
+  return transport_->receive_pending();
 }
 
 uint64_t FleetMonitor::kernel_drops() const {

@@ -14,12 +14,11 @@ add_library(flotilla_video STATIC
   annotation.cpp
   boat_segmenter.cpp
   coverage_analyzer.cpp
-  hungarian.cpp
   identity_tracker.cpp
   marker_palette.cpp
   scale_estimator.cpp
   video_cli.cpp
 )
 target_include_directories(flotilla_video PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(flotilla_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
+target_link_libraries(flotilla_video PUBLIC flotilla_geometry opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
   PRIVATE flotilla_warnings)

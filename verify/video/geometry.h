@@ -1,6 +1,9 @@
 // Plane geometry for coverage: is the photographer's line of sight to the VIP blocked by a protector's disk?
-// Works in any consistent length unit (metres in the renderer's truth, pixels in the analyzer).
-// Note: algorithms/line_of_sight.h has an equivalent test for the onboard code; the two may be unified later.
+// Works in any consistent length unit (metres in the renderer's truth, pixels in the analyzer). The distance
+// is the onboard geometry's (algorithms::segment_point_distance_m); the disks are closed here (a protector
+// exactly r from the sight line covers, as the paper's video analysis counted it) where the onboard test
+// uses open ones: the two differ only on that boundary, which footage never hits but the synthetic crossing
+// scenario does by construction.
 #pragma once
 
 #include <span>
@@ -13,14 +16,7 @@ struct Point2 {
   double y = 0.0;
 };
 
-/// The distance from `p` to the closed segment `a`-`b` (a point if a == b); same unit as the inputs.
-[[nodiscard]] double distance_to_segment(Point2 p, Point2 a, Point2 b);
-
-/// True if the closed segment `a`-`b` meets the closed disk of `radius` around `center`.
-/// A disk that only touches the segment (distance == radius) counts as blocking.
-[[nodiscard]] bool segment_blocked_by_disk(Point2 a, Point2 b, Point2 center, double radius);
-
-/// True if the segment photographer->vip is blocked by at least one protector disk of `radius`.
+/// True if the segment photographer->vip comes within `radius` of at least one protector (closed disks).
 /// With no protectors the VIP is never covered.
 [[nodiscard]] bool line_of_sight_blocked(Point2 photographer, Point2 vip, std::span<const Point2> protectors,
                                          double radius);

@@ -5,12 +5,15 @@
 #include <limits>
 #include <optional>
 
-#include "verify/video/hungarian.h"
+#include "algorithms/hungarian.h"
 
 namespace flotilla::video {
 namespace {
 
 constexpr double kInfeasible = 1e9;
+// The assignment solver (algorithms/hungarian.h, shared with the formations) takes integer costs: pixels
+// are counted in thousandths, so kInfeasible is 1e12, within its 1e13 bound.
+constexpr double kCostUnitsPerPixel = 1000.0;
 constexpr int kMaxSlotsPerBlob = 4;
 constexpr int kLloydIterations = 4;
 
@@ -200,7 +203,13 @@ void IdentityTracker::update(const std::vector<Blob>& blobs, const std::vector<I
       }
     }
   }
-  const std::vector<int> assignment = solve_assignment(cost);
+  algorithms::AssignmentCosts costs{n, slot_blob.size(), {}};
+  costs.cost.reserve(n * slot_blob.size());
+  for (const auto& row : cost) {
+    for (double c : row) costs.cost.push_back(std::llround(std::min(c, kInfeasible) * kCostUnitsPerPixel));
+  }
+  const auto solved = algorithms::solve_assignment(costs);
+  const std::vector<int> assignment = solved.ok() ? solved.value().col_of_row : std::vector<int>(n, -1);
   std::vector<std::vector<size_t>> owners(blobs.size());
   for (size_t i = 0; i < n; ++i) {
     if (fix[i]) {
