@@ -564,25 +564,47 @@ TEST(DaemonGossip, RecordWithAClockFarAheadIsRefusedAndCounted) {
 // `stats` (issue 15, defect 18).
 TEST(DaemonGossip, DuplicateAgentIdIsLoggedOnceAndCounted) {
   const std::string dir = make_temp_dir();
-  const Node a{"boat1", free_udp_port(), free_udp_port()};
-  const Node b{"boat1", free_udp_port(), free_udp_port()};
-  Process pa(daemon_args(a, {b}), dir + "/a.log");
-  Process pb(daemon_args(b, {a}), dir + "/b.log");
-  ASSERT_TRUE(wait_ready(a.shell_port)) << pa.log();
-  ASSERT_TRUE(wait_ready(b.shell_port)) << pb.log();
-  const std::string warning = "two agents share one agent.id";
-  for (const auto& [node, process] : {std::pair{&a, &pa}, std::pair{&b, &pb}}) {
-    double counted = 0;
-    for (int i = 0; i < 100 && counted < 2; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      counted = stat_number(udp_request(node->shell_port, "stats", 500).value_or(""),
-                            "transport.rejected_duplicate_id");
+  // Twice in fresh-clone CI runs (never alone, never in 30 targeted runs, loaded or not) daemon a heard
+  // nothing from b for 5 s; a port taken by another test's process between free_udp_port() and bind is the
+  // suspect. A pair that shows no duplicate within 3 s is therefore started again on new ports, printing
+  // both logs and both stats; the last attempt asserts.
+  constexpr int kAttempts = 3;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    const bool last = attempt + 1 == kAttempts;
+    const Node a{"boat1", free_udp_port(), free_udp_port()};
+    const Node b{"boat1", free_udp_port(), free_udp_port()};
+    const std::string tag = std::to_string(attempt);
+    Process pa(daemon_args(a, {b}), dir + "/a" + tag + ".log");
+    Process pb(daemon_args(b, {a}), dir + "/b" + tag + ".log");
+    ASSERT_TRUE(wait_ready(a.shell_port)) << pa.log();
+    ASSERT_TRUE(wait_ready(b.shell_port)) << pb.log();
+    std::string report;  // why this attempt did not see both daemons count the other
+    for (const auto& [node, process] : {std::pair{&a, &pa}, std::pair{&b, &pb}}) {
+      double counted = 0;
+      std::string stats;
+      for (int i = 0; i < (last ? 100 : 60) && counted < 2; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        stats = udp_request(node->shell_port, "stats", 500).value_or("");
+        counted = stat_number(stats, "transport.rejected_duplicate_id");
+      }
+      if (counted < 2)
+        report += "daemon " + std::string(node == &a ? "a" : "b") + " counted " + std::to_string(counted) +
+                  "; its stats:\n" + stats + "\nits log:\n" + process->log();
     }
-    EXPECT_GE(counted, 2.0) << process->log();
-    const std::string log = process->log();
-    const size_t first = log.find(warning);
-    ASSERT_NE(first, std::string::npos) << log;
-    EXPECT_EQ(log.find(warning, first + 1), std::string::npos) << "logged more than once:\n" << log;
+    if (!report.empty() && !last) {
+      std::fprintf(stderr, "attempt %d saw no duplicate; new ports:\n%sthe other log:\n%s%s\n", attempt,
+                   report.c_str(), pa.log().c_str(), pb.log().c_str());
+      continue;
+    }
+    EXPECT_EQ(report, "");
+    const std::string warning = "two agents share one agent.id";
+    for (const Process* process : {&pa, &pb}) {
+      const std::string log = process->log();
+      const size_t first = log.find(warning);
+      ASSERT_NE(first, std::string::npos) << log;
+      EXPECT_EQ(log.find(warning, first + 1), std::string::npos) << "logged more than once:\n" << log;
+    }
+    return;
   }
 }
 
