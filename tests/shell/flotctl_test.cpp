@@ -181,10 +181,20 @@ TEST_F(FlotctlTest, LongHostWithAndWithoutEquals) {
   }
 }
 
-// Tests that a host name is looked up: localhost reaches the shell on 127.0.0.1.
+// What a static build (the ARM ones: static glibc cannot resolve names) says for a host name.
+constexpr const char* kNumericOnly = "this static build takes numeric IPv4 addresses only";
+
+// Tests that a host name is looked up: localhost reaches the shell on 127.0.0.1 (a static build refuses
+// it in one line instead).
+
 TEST_F(FlotctlTest, HostNameLocalhostResolves) {
   start();
   ProcessResult r = run_flotctl({"-h", "localhost", "-p", port_, "get", "agent.boat1.location"});
+  if (r.err.find(kNumericOnly) != std::string::npos) {  // a static (ARM) build: names are refused, clearly
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+    return;
+  }
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, kLocation);
 }
@@ -196,7 +206,9 @@ TEST_F(FlotctlTest, UnknownHostNameIsOneClearError) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   ASSERT_EQ(lines_of(r.err).size(), 1u) << r.err;
-  EXPECT_TRUE(r.err.starts_with("flotctl: host \"no-such-boat.invalid\" does not resolve to an IPv4 address"))
+  const bool numeric_only = r.err.find(kNumericOnly) != std::string::npos;  // a static (ARM) build
+  EXPECT_TRUE(r.err.starts_with("flotctl: host \"no-such-boat.invalid\"") &&
+              (numeric_only || r.err.find("does not resolve to an IPv4 address") != std::string::npos))
       << r.err;
 }
 
