@@ -35,7 +35,8 @@ flotilla_add_fuzzer(fuzz_scenario fuzz_scenario.cpp ${PROJECT_SOURCE_DIR}/verify
   ${PROJECT_SOURCE_DIR}/verify/stats/input_spec.cpp ${PROJECT_SOURCE_DIR}/verify/stats/counter_rng.cpp)
 target_link_libraries(fuzz_scenario PRIVATE flotilla_daemon flotilla_warnings)
 
-flotilla_add_fuzzer(fuzz_trials_csv fuzz_trials_csv.cpp ${PROJECT_SOURCE_DIR}/verify/campaign/trial_record.cpp)
+flotilla_add_fuzzer(fuzz_trials_csv fuzz_trials_csv.cpp ${PROJECT_SOURCE_DIR}/verify/campaign/trial_record.cpp
+  ${PROJECT_SOURCE_DIR}/verify/campaign/atomic_write.cpp)
 target_link_libraries(fuzz_trials_csv PRIVATE flotilla_kb flotilla_warnings)
 
 # Hardware protocols (hal/).
