@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "algorithms/algorithm_factory.h"
+#include "algorithm_fixture.h"
 #include "algorithms/formation_slots.h"
 #include "kb/record.h"
 #include "recording_platform.h"
@@ -14,24 +14,16 @@
 namespace flotilla::algorithms {
 namespace {
 
+using testing::BadArgsCase;
+using testing::make;
+using testing::put_location;
 using testing::RecordingPlatform;
 
 const Eigen::Vector2d kVip(0.0, 0.0);
 const Eigen::Vector2d kPhotographer(20.0, 0.0);
 
-void put_location(kb::KnowledgeBase& kb, const std::string& id, const Eigen::Vector2d& p) {
-  ASSERT_TRUE(kb.set("agent." + id + ".location", kb::Value(std::vector<double>{p.x(), p.y(), 0.0})).ok());
-}
-
 AlgorithmArgs formation_args(const std::string& protectors = "p0,p1,p2") {
   return {{"vip", "vip"}, {"photographer", "cam"}, {"protectors", protectors}};
-}
-
-std::unique_ptr<Algorithm> make(std::string_view name, const AlgorithmArgs& args) {
-  std::unique_ptr<Algorithm> a;
-  Status s = make_algorithm(name, args, a);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return a;
 }
 
 // One protector: its algorithm, platform and KB-facing id.
@@ -54,21 +46,11 @@ int64_t slot_of(const kb::KnowledgeBase& kb, const std::string& id) {
   return kb.get_int("agent." + id + ".slot").value_or(-99);
 }
 
-struct BadArgsCase {
-  const char* algorithm;
-  AlgorithmArgs args;
-  const char* named;  // the message must contain this
-};
-
 class FormationBadArgs : public ::testing::TestWithParam<BadArgsCase> {};
 
 // Tests that the formation factory entries refuse a bad argument and name it.
 TEST_P(FormationBadArgs, RefusesNamingTheArgument) {
-  std::unique_ptr<Algorithm> out;
-  Status s = make_algorithm(GetParam().algorithm, GetParam().args, out);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find(GetParam().named), std::string::npos) << s.message();
-  EXPECT_EQ(out, nullptr);
+  testing::expect_refused_naming_the_argument(GetParam());
 }
 
 AlgorithmArgs with(AlgorithmArgs args, const std::string& key, const std::string& value) {

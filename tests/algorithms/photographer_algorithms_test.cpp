@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "algorithms/algorithm_factory.h"
+#include "algorithm_fixture.h"
 #include "kb/record.h"
 #include "recording_platform.h"
 #include "sim_hal/sim_platform.h"
@@ -16,38 +16,20 @@
 namespace flotilla::algorithms {
 namespace {
 
+using testing::BadArgsCase;
+using testing::make;
+using testing::put_location;
 using testing::RecordingPlatform;
-
-void put_location(kb::KnowledgeBase& kb, const std::string& id, const Eigen::Vector2d& p) {
-  ASSERT_TRUE(kb.set("agent." + id + ".location", kb::Value(std::vector<double>{p.x(), p.y(), 0.0})).ok());
-}
-
-std::unique_ptr<Algorithm> make(std::string_view name, const AlgorithmArgs& args) {
-  std::unique_ptr<Algorithm> a;
-  Status s = make_algorithm(name, args, a);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return a;
-}
 
 double bearing(const Eigen::Vector2d& p) {
   return std::atan2(p.y(), p.x());
 }
 
-struct BadArgsCase {
-  const char* algorithm;
-  AlgorithmArgs args;
-  const char* named;
-};
-
 class PhotographerBadArgs : public ::testing::TestWithParam<BadArgsCase> {};
 
 // Tests that the photographer factory entries refuse a bad argument and name it.
 TEST_P(PhotographerBadArgs, RefusesNamingTheArgument) {
-  std::unique_ptr<Algorithm> out;
-  Status s = make_algorithm(GetParam().algorithm, GetParam().args, out);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find(GetParam().named), std::string::npos) << s.message();
-  EXPECT_EQ(out, nullptr);
+  testing::expect_refused_naming_the_argument(GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(

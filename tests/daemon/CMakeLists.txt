@@ -8,7 +8,7 @@ target_compile_definitions(daemon_tests PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_S
 # End-to-end: real flotillad processes on loopback.
 flotilla_add_test(daemon_e2e_tests
   SOURCES daemon_e2e_test.cpp daemon_cli_test.cpp systemd_notify_test.cpp process.cpp
-  LIBS flotilla_kb flotilla_version)
+  LIBS flotilla_kb flotilla_version flotilla_test_support)
 target_compile_definitions(daemon_e2e_tests PRIVATE FLOTILLAD_PATH="$<TARGET_FILE:flotillad>"
   FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLOTILLA_EMULATOR="${CMAKE_CROSSCOMPILING_EMULATOR}")

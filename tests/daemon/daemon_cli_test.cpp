@@ -8,13 +8,14 @@
 
 #include "flotilla/version.h"
 #include "process.h"
+#include "tests/support/test_files.h"
 
 namespace flotilla::testing {
 namespace {
 
 // Tests that --version prints the build's version (project(flotilla VERSION ...)) and exits 0.
 TEST(DaemonCli, VersionPrintsTheBuildVersion) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   Process p({FLOTILLAD_PATH, "--version"}, dir + "/log");
   EXPECT_EQ(p.wait(5000), 0) << p.log();
   EXPECT_EQ(p.log(), std::string("flotillad ") + kVersion + "\n");
@@ -23,7 +24,7 @@ TEST(DaemonCli, VersionPrintsTheBuildVersion) {
 // Tests that an option's value may be attached with '=' (getopt_long style): --check-config=FILE and
 // --set=key=value read the same as when the value is the next word.
 TEST(DaemonCli, AttachedOptionValues) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   std::ofstream(conf) << "loop.hz = 20\n";
   Process ok({FLOTILLAD_PATH, "--check-config=" + conf, "--set=send.hz=5"}, dir + "/ok.log");
@@ -38,7 +39,7 @@ TEST(DaemonCli, AttachedOptionValues) {
 
 // Tests that the shell's `stats` reply carries the daemon's version as `version=`.
 TEST(DaemonCli, StatsReportsTheVersion) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const uint16_t shell_port = free_udp_port();
   Process p({FLOTILLAD_PATH, "--set", "agent.id=boat1", "--set", "transport.mode=none", "--set",
              "shell.port=" + std::to_string(shell_port)},

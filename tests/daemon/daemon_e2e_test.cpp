@@ -18,6 +18,7 @@
 #include "kb/gossip_wire.h"
 #include "kb/transport_counters.h"
 #include "process.h"
+#include "tests/support/test_files.h"
 
 namespace flotilla::testing {
 namespace {
@@ -83,7 +84,7 @@ bool wait_ready(uint16_t shell_port) {
 class TwoDaemons : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = make_temp_dir();
+    dir_ = make_temp_dir("e2e");
     a_ = {"boat1", free_udp_port(), free_udp_port()};
     b_ = {"boat2", free_udp_port(), free_udp_port()};
     pa_ = std::make_unique<Process>(daemon_args(a_, {b_}), dir_ + "/boat1.log");
@@ -151,7 +152,7 @@ TEST_F(TwoDaemons, SwitchesAlgorithmThroughSwarmKey) {
 // runs, also when the previous switch left arguments behind (it used to reply success while they made the
 // loop refuse the switch and the old algorithm kept running).
 TEST(DaemonShell, AlgorithmRepliesOnceSwitched) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   Node n{"boat12", free_udp_port(), free_udp_port()};
   Process p(daemon_args(n, {}), dir + "/log");
   ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
@@ -166,7 +167,7 @@ TEST(DaemonShell, AlgorithmRepliesOnceSwitched) {
 // Tests that flooding the shell does not make the loop overrun (10 Hz, the default rate: an overrun means a
 // tick delayed past the next deadline, 100 ms).
 TEST(DaemonShell, FloodLeavesLoopAlone) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   Node n{"boat6", free_udp_port(), free_udp_port()};
   auto args = daemon_args(n, {});
   auto at = std::find(args.begin(), args.end(), "loop.hz=50");
@@ -184,7 +185,7 @@ TEST(DaemonShell, FloodLeavesLoopAlone) {
 
 // Tests that a bad configuration exits 2 with a message naming file, line and key, before anything starts.
 TEST(DaemonConfig, BadConfigExitsTwo) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/bad.conf";
   std::ofstream(conf) << "agent.id = boat1\nloop.hz = 0\n";
   Process p({FLOTILLAD_PATH, "--config", conf}, dir + "/log");
@@ -199,7 +200,7 @@ TEST(DaemonConfig, BadConfigExitsTwo) {
 // Tests that a bad --set names its source as "--set" (not a line of a file that does not exist), whatever it
 // holds: a second line in it is part of its value, not another setting.
 TEST(DaemonConfig, SetErrorsNameTheOption) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   std::ofstream(conf) << "loop.hz = 20\n";
   Process p(
@@ -219,7 +220,7 @@ TEST(DaemonConfig, SetErrorsNameTheOption) {
 // Tests that --check-config also builds the start algorithm and the hal, as a start would: each bad one is a
 // line naming it and exit code 2.
 TEST(DaemonConfig, CheckConfigBuildsAlgorithmAndHal) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   std::ofstream(conf) << "algorithm = teleport\nhal = platypus\n";
   Process p({FLOTILLAD_PATH, "--check-config", conf}, dir + "/log");
@@ -237,7 +238,7 @@ TEST(DaemonConfig, CheckConfigBuildsAlgorithmAndHal) {
 // configuration error for --check-config and for a start alike (a 233-byte id used to pass --check-config
 // and then abort the daemon).
 TEST(DaemonConfig, AgentIdMustLeaveRoomForItsKeys) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   Node n{std::string(64, 'x'), free_udp_port(), free_udp_port()};
   Process ok(daemon_args(n, {}), dir + "/ok.log");
   ASSERT_TRUE(wait_ready(n.shell_port)) << ok.log();
@@ -260,7 +261,7 @@ TEST(DaemonConfig, AgentIdMustLeaveRoomForItsKeys) {
 
 // Tests that a folder given as --config or --check-config is a configuration error, not an empty file.
 TEST(DaemonConfig, FolderAsConfigExitsTwo) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   Process check({FLOTILLAD_PATH, "--check-config", dir}, dir + "/check.log");
   EXPECT_EQ(check.wait(5000), 2) << check.log();
   EXPECT_NE(check.log().find(dir + ": cannot read (Is a directory)"), std::string::npos) << check.log();
@@ -275,7 +276,7 @@ TEST(DaemonConfig, FolderAsConfigExitsTwo) {
 // starts: a regular file, a folder nobody may write in (sysfs), one that cannot be created, and a FIFO where
 // the snapshot goes (which used to block the start in open()).
 TEST(DaemonConfig, UnusableStateDirExitsTwo) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   std::ofstream(dir + "/file") << "x\n";
   ASSERT_EQ(::mkdir((dir + "/fifo").c_str(), 0700), 0);
   ASSERT_EQ(::mkfifo((dir + "/fifo/kb.snapshot").c_str(), 0600), 0);
@@ -305,7 +306,7 @@ TEST(DaemonConfig, UnusableStateDirExitsTwo) {
 // is not multicast, a missing key file, a shell address that is a name) are configuration errors too: a
 // start exits 2 before anything starts, one line each naming file, line and key.
 TEST(DaemonConfig, TransportAndShellSettingsAreCheckedBeforeStart) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   std::ofstream(conf) << "hal = null\ntransport.peers = foo\nshell.bind = localhost\n"
                       << "transport.key_file = " << dir << "/missing.key\n";
@@ -329,7 +330,7 @@ TEST(DaemonConfig, TransportAndShellSettingsAreCheckedBeforeStart) {
 // Tests that loop.epoch_fd waits for tick 0's time on the fd: a line that is not a time exits 1 naming the
 // key, and a valid (past) epoch starts the loop, which then stops cleanly on SIGTERM.
 TEST(DaemonStartHandshake, EpochFdNeedsATimeAndThenRuns) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   std::ofstream(dir + "/soon") << "soon\n";
   std::ofstream(dir + "/past") << "1\n";
   // The epoch file is inherited as an open fd (no shell redirection: under qemu-user only our own programs
@@ -357,7 +358,7 @@ TEST(DaemonStartHandshake, EpochFdNeedsATimeAndThenRuns) {
 
 // Tests that SIGTERM stops cleanly with a snapshot, and the next start loads it.
 TEST(DaemonLifecycle, SnapshotSurvivesRestart) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   Node n{"boat7", free_udp_port(), free_udp_port()};
   auto args = daemon_args(n, {});
   args.insert(args.end(), {"--set", "state.dir=" + dir + "/state"});
@@ -380,7 +381,7 @@ TEST(DaemonLifecycle, SnapshotSurvivesRestart) {
 // Tests that a corrupted snapshot is kept aside (kb.snapshot.corrupt-<unix seconds>, named in the log) rather
 // than overwritten by the next save: the records it may still hold and the evidence survive.
 TEST(DaemonLifecycle, CorruptSnapshotIsKeptAside) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string state = dir + "/state";
   ASSERT_EQ(::mkdir(state.c_str(), 0700), 0);
   const std::string garbage = "FLKBSNP1 but then nothing that checks out";
@@ -405,7 +406,7 @@ TEST(DaemonLifecycle, CorruptSnapshotIsKeptAside) {
 
 // Tests that SIGHUP with a bad file changes nothing, and with a good file applies the live keys.
 TEST(DaemonLifecycle, SighupRejectsBadFile) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   Node n{"boat8", free_udp_port(), free_udp_port()};
   std::ofstream(conf) << "send.hz = 4\nloop.hz = 40\n";
@@ -442,7 +443,7 @@ double stat_number(const std::string& stats, const std::string& key) {
 // loop's virtual time still matches the ticks it ran (plus any deadlines it counted as skipped), and it keeps
 // ticking.
 TEST(DaemonLifecycle, SighupStormKeepsTicking) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   Node n{"boat9", free_udp_port(), free_udp_port()};
   std::ofstream(conf) << "loop.hz = 20\n";
@@ -476,7 +477,7 @@ TEST(DaemonLifecycle, SighupStormKeepsTicking) {
 // it: its report goes to the log and the exit code becomes 66); in other builds this checks that nothing
 // breaks.
 TEST(DaemonLifecycle, StatsDuringReloadsIsRaceFree) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   Node n{"boat10", free_udp_port(), free_udp_port()};
   std::ofstream(conf) << "loop.hz = 100\nsend.hz = 4\n";
@@ -500,7 +501,7 @@ TEST(DaemonLifecycle, StatsDuringReloadsIsRaceFree) {
 // Tests that shell.allow_set, a live key, takes effect on SIGHUP: set works, then is refused after the
 // reload.
 TEST(DaemonLifecycle, SighupAppliesShellAllowSet) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string conf = dir + "/d.conf";
   Node n{"boat5", free_udp_port(), free_udp_port()};
   std::ofstream(conf) << "shell.allow_set = true\n";
@@ -526,7 +527,7 @@ TEST(DaemonLifecycle, SighupAppliesShellAllowSet) {
 // (transport.records_clock_ahead), the honest record beside it is applied, and the daemon's Lamport clock
 // stays small (it used to wrap, after which every write of the daemon lost) (issue 15, defect 16).
 TEST(DaemonGossip, RecordWithAClockFarAheadIsRefusedAndCounted) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const Node n{"boat1", free_udp_port(), free_udp_port()};
   Process p(daemon_args(n, {}), dir + "/boat1.log");
   ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
@@ -563,7 +564,7 @@ TEST(DaemonGossip, RecordWithAClockFarAheadIsRefusedAndCounted) {
 // notice the other: one warning in the log, and transport.rejected_duplicate_id counts its datagrams in
 // `stats` (issue 15, defect 18).
 TEST(DaemonGossip, DuplicateAgentIdIsLoggedOnceAndCounted) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   // Twice in fresh-clone CI runs (never alone, never in 30 targeted runs, loaded or not) daemon a heard
   // nothing from b for 5 s; a port taken by another test's process between free_udp_port() and bind is the
   // suspect. A pair that shows no duplicate within 3 s is therefore started again on new ports, printing
@@ -617,7 +618,7 @@ std::string read_doc(const std::string& name) {
 // every line it prints is documented: transport.* in docs/PROTOCOL.md, the others in docs/SHELL.md
 // (issue 15, defect 15).
 TEST(DaemonShell, StatsShowsEveryCounterAndEachIsDocumented) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const Node n{"boat1", free_udp_port(), free_udp_port()};
   Process p(daemon_args(n, {}), dir + "/boat1.log");
   ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
@@ -646,7 +647,7 @@ TEST(DaemonShell, StatsShowsEveryCounterAndEachIsDocumented) {
 // Tests that the daemon's shell refuses writes to what the daemon publishes itself (they used to reply
 // success and be overwritten at the next tick) and keeps other agent keys writable (issue 15, defect 13).
 TEST(DaemonShell, SetRefusesKeysTheDaemonOwns) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const Node n{"boat1", free_udp_port(), free_udp_port()};
   Process p(daemon_args(n, {}), dir + "/boat1.log");
   ASSERT_TRUE(wait_ready(n.shell_port)) << p.log();
@@ -663,7 +664,7 @@ TEST(DaemonShell, SetRefusesKeysTheDaemonOwns) {
 // transport's UNAUTHENTICATED warning comes through the logger at warning priority, and a switch the loop
 // refuses (a bad name written to agent.<id>.algorithm) is logged (issue 15, defect 21).
 TEST(DaemonLogging, JournalPrioritiesAndTheWarningsThatWereMissing) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string log_path = dir + "/boat1.log";
   { std::ofstream create(log_path); }
   struct stat st {};
@@ -696,7 +697,7 @@ TEST(DaemonLogging, JournalPrioritiesAndTheWarningsThatWereMissing) {
 // Tests that `flotillad --generate-key FILE` writes a key the daemon then accepts as transport.key_file, and
 // refuses (exit 1) to overwrite it (issue 15, defect 22).
 TEST(DaemonConfig, GenerateKeyWritesAKeyTheDaemonAccepts) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   const std::string key = dir + "/fleet.key";
   {
     Process gen({FLOTILLAD_PATH, "--generate-key", key}, dir + "/gen.log");

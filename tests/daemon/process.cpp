@@ -15,10 +15,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
 #include <sstream>
 #include <thread>
 #include <vector>
+
+#include "tests/support/test_files.h"
 
 namespace flotilla::testing {
 
@@ -70,10 +71,7 @@ std::optional<int> Process::wait(int timeout_ms) {
 }
 
 std::string Process::log() const {
-  std::ifstream in(log_path_);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+  return file_text(log_path_);
 }
 
 namespace {
@@ -160,11 +158,6 @@ std::optional<std::string> udp_request(uint16_t port, const std::string& request
   }
   ::close(fd);
   return reply;
-}
-
-std::string make_temp_dir() {
-  char tmpl[] = "/tmp/flotilla-e2e-XXXXXX";
-  return ::mkdtemp(tmpl);
 }
 
 }  // namespace flotilla::testing

@@ -39,7 +39,4 @@ uint16_t free_udp_port();
 /// Sends `request` to 127.0.0.1:`port` and returns the reply, or nullopt after `timeout_ms`.
 std::optional<std::string> udp_request(uint16_t port, const std::string& request, int timeout_ms = 1000);
 
-/// A fresh temporary directory.
-std::string make_temp_dir();
-
 }  // namespace flotilla::testing

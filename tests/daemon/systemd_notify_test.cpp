@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "process.h"
+#include "tests/support/test_files.h"
 
 namespace flotilla::testing {
 namespace {
@@ -58,7 +59,7 @@ size_t count(const std::vector<std::string>& msgs, const std::string& what) {
 
 // Tests the notify sequence, and that watchdog pings stop when the loop stalls while the process lives on.
 TEST(SystemdNotify, ReadyWatchdogStallAndStopping) {
-  const std::string dir = make_temp_dir();
+  const std::string dir = make_temp_dir("e2e");
   NotifySocket sock(dir + "/notify.sock");
   const uint16_t shell = free_udp_port();
   Process p({FLOTILLAD_PATH, "--set", "agent.id=boat9", "--set", "transport.mode=none", "--set", "loop.hz=50",

@@ -7,57 +7,36 @@
 #include "hal/dronecan/actuator_array_command.h"
 #include "hal/dronecan/esc_raw_command.h"
 #include "hal/dronecan/esc_status.h"
-#include "hal/dronecan/loopback_bus.h"
-#include "tests/dronecan/switchable_link.h"
+#include "tests/dronecan/dronecan_board_test.h"
 
 namespace flotilla::hal::dronecan {
 namespace {
 
-constexpr double kLat = 47.6;
-constexpr double kLon = -122.3;
-
-class DroneCanPlatformTest : public ::testing::Test {
+class DroneCanPlatformTest : public testing::DroneCanBoardTest {
  protected:
   void make(CanDrive drive = CanDrive::kDifferential) {
     DroneCanConfig config;
     config.drive = drive;
     config.rudder_actuator_id = 7;
-    auto frame = EnuFrame::create(GeoPoint{kLat, kLon, 0.0});
-    ASSERT_TRUE(frame.ok());
-    auto p = DroneCanPlatform::create(config, frame.value(),
-                                      std::make_unique<testing::SwitchableEndpoint>(bus.attach(), link), 0.0);
+    auto p = DroneCanPlatform::create(config, frame(), boat_endpoint(), 0.0);
     ASSERT_TRUE(p.ok()) << p.error();
     boat = std::move(p).value();
-    gps = Node::create(bus.attach(), 120, 0).value();
-    esc_node = Node::create(bus.attach(), 121, 0).value();
-    esc_node->subscribe(EscRawCommand::kDataTypeId, EscRawCommand::kSignature, [this](const Transfer& t) {
-      auto c = decode_esc_raw_command(t.payload);
-      if (c.ok()) esc_seen = c.value();
-    });
-    esc_node->subscribe(ActuatorArrayCommand::kDataTypeId, ActuatorArrayCommand::kSignature,
-                        [this](const Transfer& t) {
-                          auto c = decode_actuator_array_command(t.payload);
-                          if (c.ok()) rudder_seen = c.value();
-                        });
+    attach_peers([this](const EscRawCommand& c) { esc_seen = c; });
+    esc->subscribe(ActuatorArrayCommand::kDataTypeId, ActuatorArrayCommand::kSignature,
+                   [this](const Transfer& t) {
+                     auto c = decode_actuator_array_command(t.payload);
+                     if (c.ok()) rudder_seen = c.value();
+                   });
   }
   // The GPS node publishes a 3D fix at the frame origin moving at (north, east) m/s; the boat senses at
   // now_s.
   void gps_fix(float vn, float ve, double now_s) {
-    GnssFix2 fix;
-    fix.latitude_deg_1e8 = static_cast<int64_t>(kLat * 1e8);
-    fix.longitude_deg_1e8 = static_cast<int64_t>(kLon * 1e8);
-    fix.ned_velocity_mps = {vn, ve, 0.0f};
-    fix.status = GnssFix2::k3dFix;
-    ASSERT_TRUE(gps->publish(fix).ok());
+    ASSERT_TRUE(gps->publish(fix_at_origin(vn, ve)).ok());
     boat->sense(now_s);
   }
-  void listen(double now_s) { esc_node->spin(static_cast<uint64_t>(now_s * 1e6), 0); }
+  void listen(double now_s) { esc->spin(static_cast<uint64_t>(now_s * 1e6), 0); }
 
-  LoopbackBus bus;
-  testing::SwitchableLink link;
   std::unique_ptr<DroneCanPlatform> boat;
-  std::unique_ptr<Node> gps;
-  std::unique_ptr<Node> esc_node;
   std::optional<EscRawCommand> esc_seen;
   std::optional<ActuatorArrayCommand> rudder_seen;
 };
@@ -131,7 +110,7 @@ TEST_F(DroneCanPlatformTest, BatteryFromEscStatus) {
   EXPECT_EQ(boat->battery_percent(), -1.0);
   EscStatus s;
   s.voltage_v = 15.0f;
-  ASSERT_TRUE(esc_node->publish(s).ok());
+  ASSERT_TRUE(esc->publish(s).ok());
   boat->sense(0.1);
   EXPECT_NEAR(boat->battery_percent(), 50.0, 1e-6);
 }

@@ -8,63 +8,41 @@
 
 #include "hal/dronecan/dronecan_platform.h"
 #include "hal/dronecan/esc_raw_command.h"
-#include "hal/dronecan/gnss_fix2.h"
-#include "hal/dronecan/loopback_bus.h"
 #include "hal/dronecan/node_status.h"
 #include "hal/reopening_platform.h"
-#include "tests/dronecan/switchable_link.h"
+#include "tests/dronecan/dronecan_board_test.h"
 
 namespace flotilla::hal::dronecan {
 namespace {
 
-constexpr double kLat = 47.6;
-constexpr double kLon = -122.3;
-
-class DroneCanReopenTest : public ::testing::Test {
+class DroneCanReopenTest : public testing::DroneCanBoardTest {
  protected:
   void SetUp() override {
-    auto frame = EnuFrame::create(GeoPoint{kLat, kLon, 0.0});
-    ASSERT_TRUE(frame.ok());
     // The daemon's builder (daemon/platform_factory.cpp) with SocketCanTransport::open replaced by an
     // endpoint on the in-process bus; like open(), it refuses a down interface.
-    auto build = [this, f = frame.value()](double now_s) -> Result<std::unique_ptr<Platform>> {
+    auto build = [this, f = frame()](double now_s) -> Result<std::unique_ptr<Platform>> {
       using R = Result<std::unique_ptr<Platform>>;
       if (link.down) return R::failure("CAN interface 'loop0' is down (ip link set loop0 up)");
-      auto p = DroneCanPlatform::create(
-          DroneCanConfig{}, f, std::make_unique<testing::SwitchableEndpoint>(bus.attach(), link), now_s);
+      auto p = DroneCanPlatform::create(DroneCanConfig{}, f, boat_endpoint(), now_s);
       if (!p.ok()) return R::failure(p.error());
       return std::unique_ptr<Platform>(std::move(p).value());
     };
     auto log = [this](ReopeningPlatform::LogLevel, const std::string& line) { lines.push_back(line); };
     boat = std::make_unique<ReopeningPlatform>("dronecan", build, /*reopen_s=*/2.0, log);
-    gps = Node::create(bus.attach(), 120, 0).value();
-    esc = Node::create(bus.attach(), 121, 0).value();
-    esc->subscribe(EscRawCommand::kDataTypeId, EscRawCommand::kSignature, [this](const Transfer& t) {
-      auto c = decode_esc_raw_command(t.payload);
-      if (c.ok()) commands.push_back(c.value());
-    });
+    attach_peers([this](const EscRawCommand& c) { commands.push_back(c); });
     esc->subscribe(NodeStatus::kDataTypeId, NodeStatus::kSignature,
                    [this](const Transfer&) { ++heartbeats; });
   }
   // One loop tick: the GPS publishes a fix moving east at 1 m/s, the boat senses, the ESC node listens.
   void tick(double now_s) {
-    GnssFix2 fix;
-    fix.latitude_deg_1e8 = static_cast<int64_t>(kLat * 1e8);
-    fix.longitude_deg_1e8 = static_cast<int64_t>(kLon * 1e8);
-    fix.ned_velocity_mps = {0.0f, 1.0f, 0.0f};
-    fix.status = GnssFix2::k3dFix;
     if (!link.down) {
-      ASSERT_TRUE(gps->publish(fix).ok());
+      ASSERT_TRUE(gps->publish(fix_at_origin(0.0f, 1.0f)).ok());
     }
     boat->sense(now_s);
     esc->spin(static_cast<uint64_t>(now_s * 1e6), 0);
   }
 
-  LoopbackBus bus;
-  testing::SwitchableLink link;
   std::unique_ptr<ReopeningPlatform> boat;
-  std::unique_ptr<Node> gps;
-  std::unique_ptr<Node> esc;
   std::vector<EscRawCommand> commands;
   int heartbeats = 0;
   std::vector<std::string> lines;

@@ -15,12 +15,7 @@ using testing::pump_until;
 // another type revives the key there too.
 TEST(GossipDeletion, ReachesAPeerAsADelta) {
   Fleet f;
-  for (const char* id : {"d1", "d2"}) {
-    TransportConfig c = f.config(id);
-    c.resync_s = 3600;
-    f.add(c);
-  }
-  f.mesh();
+  f.add_meshed({"d1", "d2"}, /*resync_s=*/3600);
   KnowledgeBase& a = *f.agents[0].kb;
   KnowledgeBase& b = *f.agents[1].kb;
   auto tick = [&](double t) { f.tick(t); };

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -47,6 +48,16 @@ class Fleet {
     }
     agents.push_back(std::move(a));
     return agents.back();
+  }
+  // Adds and starts unicast agents `ids` whose periodic resync comes every `resync_s` s, then meshes the
+  // whole fleet.
+  void add_meshed(std::initializer_list<const char*> ids, double resync_s) {
+    for (const char* id : ids) {
+      TransportConfig c = config(id);
+      c.resync_s = resync_s;
+      add(c);
+    }
+    mesh();
   }
   // Unicast: every agent sends to every other.
   void mesh() {

@@ -7,29 +7,19 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <functional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "tests/support/scoped_temp_dir.h"
+
 namespace flotilla::kb::testing {
 
-/// A fresh folder under /tmp, removed with everything in it on destruction.
-class TempDir {
+/// A fresh folder /tmp/flotilla-gossip-XXXXXX, removed with everything in it on destruction.
+class TempDir : public flotilla::testing::ScopedTempDir {
  public:
-  TempDir() {
-    char tmpl[] = "/tmp/flotilla-gossip-XXXXXX";
-    if (::mkdtemp(tmpl) != nullptr) path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+  TempDir() : ScopedTempDir("gossip") {}
 };
 
 /// Writes `bytes` to `path` with permission bits `mode`.

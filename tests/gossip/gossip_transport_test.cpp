@@ -186,12 +186,7 @@ TEST(GossipTransportTest, ConvergesUnderDropDuplicationAndReordering) {
 // send() (periodic resync is set far away so only the request can explain convergence).
 TEST(GossipTransportTest, LateJoinerConvergesWithinOneRoundTrip) {
   Fleet f;
-  for (const char* id : {"l1", "l2"}) {
-    TransportConfig c = f.config(id);
-    c.resync_s = 3600;
-    f.add(c);
-  }
-  f.mesh();
+  f.add_meshed({"l1", "l2"}, /*resync_s=*/3600);
   write_own(f.agents[0], "l1", 20, 1);
   write_own(f.agents[1], "l2", 20, 2);
   ASSERT_TRUE(pump_until([&](double t) { f.tick(t); },
@@ -250,12 +245,7 @@ TEST(GossipTransportTest, CutOffAgentConvergesAfterTheCut) {
 // ask for a resync at once (one round trip) instead of waiting for the periodic one.
 TEST(GossipTransportTest, ThirtySecondOutageConvergesWithinOneSecond) {
   Fleet f;
-  for (const char* id : {"o1", "o2", "o3"}) {
-    TransportConfig c = f.config(id);
-    c.resync_s = 5.0;
-    f.add(c);
-  }
-  f.mesh();
+  f.add_meshed({"o1", "o2", "o3"}, /*resync_s=*/5.0);
   ASSERT_TRUE(f.agents[2].t->set_faults(1.0, 0, 0).ok());
   const double cut_end = now_s() + 31.3;  // about 30 s, and off the 5 s resync grid
   int round = 0;

@@ -8,22 +8,13 @@
 #include <fstream>
 #include <iterator>
 
+#include "tests/support/scoped_temp_dir.h"
+
 namespace flotilla::kb {
 namespace {
 
 class SnapshotTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/flotilla-snap-XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-    path_ = dir_ + "/kb.snap";
-  }
-  void TearDown() override {
-    std::remove(path_.c_str());
-    std::remove((path_ + ".tmp").c_str());
-    rmdir(dir_.c_str());
-  }
   std::vector<uint8_t> read_file() {
     std::ifstream f(path_, std::ios::binary);
     return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), {});
@@ -32,7 +23,8 @@ class SnapshotTest : public ::testing::Test {
     std::ofstream f(path_, std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
   }
-  std::string dir_, path_;
+  flotilla::testing::ScopedTempDir dir_{"snap"};
+  std::string path_ = dir_.path() + "/kb.snap";
 };
 
 void fill(KnowledgeBase& kb) {

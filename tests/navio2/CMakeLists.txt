@@ -7,4 +7,4 @@ flotilla_add_test(navio2_test
     sysfs_pwm_test.cpp
     ublox_spi_test.cpp
     ubx_test.cpp
-  LIBS flotilla_navio2)
+  LIBS flotilla_navio2 flotilla_test_support)

@@ -8,37 +8,19 @@
 
 #include "tests/navio2/fake_ublox_spi.h"
 #include "tests/navio2/nav_pvt_sample.h"
-#include "tests/navio2/temp_tree.h"
+#include "tests/navio2/navio2_board_test.h"
 
 namespace flotilla::hal::navio2 {
 namespace {
 
 using testing::FakeUbloxSpi;
-using testing::TempTree;
 
-constexpr double kLat = 47.6123456;
-constexpr double kLon = -122.3456789;
-
-// A pwmchip0-shaped tree with channels 0 and 1 exported and an RCIO ADC tree beside it.
-class Navio2PlatformTest : public ::testing::Test {
+class Navio2PlatformTest : public testing::Navio2BoardTest {
  protected:
-  void SetUp() override {
-    for (const char* ch : {"pwm0/", "pwm1/"}) {
-      for (const char* f : {"period", "duty_cycle", "enable"})
-        t.write(std::string("pwmchip0/") + ch + f, "0\n");
-    }
-    t.write("pwmchip0/export", "");
-    t.write("adc/ch2", "1000\n");
-    t.write("adc/ch3", "0\n");
-    config.pwm_root = t.root() / "pwmchip0";
-    config.adc_root = t.root() / "adc";
-  }
   void make() {
-    auto frame = EnuFrame::create(GeoPoint{kLat, kLon, 0.0});
-    ASSERT_TRUE(frame.ok());
     auto fake = std::make_unique<FakeUbloxSpi>();
     spi = fake.get();
-    auto p = Navio2Platform::create(config, frame.value(), std::move(fake));
+    auto p = Navio2Platform::create(config, frame(), std::move(fake));
     ASSERT_TRUE(p.ok()) << p.error();
     boat = std::move(p).value();
   }
@@ -46,10 +28,8 @@ class Navio2PlatformTest : public ::testing::Test {
     spi->queue(testing::nav_pvt_frame_at(kLat, kLon, vn, ve));
     boat->sense(now_s);
   }
-  std::string duty(int ch) const { return t.read("pwmchip0/pwm" + std::to_string(ch) + "/duty_cycle"); }
+  std::string duty(int ch) const { return pwm(ch, "duty_cycle"); }
 
-  TempTree t;
-  Navio2Config config;
   FakeUbloxSpi* spi = nullptr;  // owned by boat
   std::unique_ptr<Navio2Platform> boat;
 };
@@ -173,8 +153,7 @@ TEST_F(Navio2PlatformTest, RemovedAdcIsReducedSensingUntilBack) {
 // Tests that a missing PWM chip fails create, naming the file.
 TEST_F(Navio2PlatformTest, MissingPwmChipFails) {
   config.pwm_root = t.root() / "nochip";
-  auto frame = EnuFrame::create(GeoPoint{kLat, kLon, 0.0});
-  auto p = Navio2Platform::create(config, frame.value(), std::make_unique<FakeUbloxSpi>());
+  auto p = Navio2Platform::create(config, frame(), std::make_unique<FakeUbloxSpi>());
   ASSERT_FALSE(p.ok());
   EXPECT_NE(p.error().find("nochip/export"), std::string::npos) << p.error();
 }

@@ -11,30 +11,20 @@
 #include "hal/reopening_platform.h"
 #include "tests/navio2/fake_ublox_spi.h"
 #include "tests/navio2/nav_pvt_sample.h"
-#include "tests/navio2/temp_tree.h"
+#include "tests/navio2/navio2_board_test.h"
 
 namespace flotilla::hal::navio2 {
 namespace {
 
 using testing::FakeUbloxSpi;
-using testing::TempTree;
 
-constexpr double kLat = 47.6123456;
-constexpr double kLon = -122.3456789;
 constexpr double kReopenS = 2.0;
 
-class Navio2ReopenTest : public ::testing::Test {
+class Navio2ReopenTest : public testing::Navio2BoardTest {
  protected:
   void SetUp() override {
-    shape_pwm_chip();
-    t.write("adc/ch2", "1000\n");
-    t.write("adc/ch3", "0\n");
-    config.pwm_root = t.root() / "pwmchip0";
-    config.adc_root = t.root() / "adc";
-    auto frame = EnuFrame::create(GeoPoint{kLat, kLon, 0.0});
-    ASSERT_TRUE(frame.ok());
     // The daemon's builder (daemon/platform_factory.cpp) with the spidev open replaced by a fake receiver.
-    auto build = [this, f = frame.value()](double) -> Result<std::unique_ptr<Platform>> {
+    auto build = [this, f = frame()](double) -> Result<std::unique_ptr<Platform>> {
       using R = Result<std::unique_ptr<Platform>>;
       if (!spidev_present) return R::failure("open /dev/spidev0.0: No such file or directory");
       auto fake = std::make_unique<FakeUbloxSpi>();
@@ -49,20 +39,9 @@ class Navio2ReopenTest : public ::testing::Test {
     boat = std::make_unique<ReopeningPlatform>("navio2", build, kReopenS, log);
   }
 
-  // A pwmchip0 with channels 0 and 1 as the kernel leaves them after export: disabled, zero period and duty.
-  void shape_pwm_chip() {
-    t.write("pwmchip0/export", "");
-    for (const char* ch : {"pwm0/", "pwm1/"}) {
-      for (const char* f : {"period", "duty_cycle", "enable"})
-        t.write(std::string("pwmchip0/") + ch + f, "0\n");
-    }
-  }
   void gps_fix(double ve, double now_s) {
     if (boat->built()) spi->queue(testing::nav_pvt_frame_at(kLat, kLon, 0.0, ve));
     boat->sense(now_s);
-  }
-  std::string pwm(int ch, const char* attr) const {
-    return t.read("pwmchip0/pwm" + std::to_string(ch) + "/" + attr);
   }
   bool logged(const std::string& part) const {
     for (const auto& l : lines)
@@ -70,8 +49,6 @@ class Navio2ReopenTest : public ::testing::Test {
     return false;
   }
 
-  TempTree t;
-  Navio2Config config;
   bool spidev_present = true;
   FakeUbloxSpi* spi = nullptr;  // owned by the current backend
   int builds = 0;

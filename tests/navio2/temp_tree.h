@@ -1,28 +1,17 @@
 // TempTree: a temporary directory removed at destruction, with helpers to shape it like sysfs.
 #pragma once
 
-#include <stdlib.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "tests/support/scoped_temp_dir.h"
+
 namespace flotilla::hal::navio2::testing {
 
 class TempTree {
  public:
-  TempTree() {
-    char tmpl[] = "/tmp/flotilla-sysfs-XXXXXX";
-    if (::mkdtemp(tmpl) != nullptr) root_ = tmpl;
-  }
-  ~TempTree() {
-    std::error_code ec;
-    std::filesystem::remove_all(root_, ec);
-  }
-  TempTree(const TempTree&) = delete;
-  TempTree& operator=(const TempTree&) = delete;
-
   const std::filesystem::path& root() const { return root_; }
 
   void write(const std::filesystem::path& relative, const std::string& text) const {
@@ -37,7 +26,8 @@ class TempTree {
   }
 
  private:
-  std::filesystem::path root_;
+  flotilla::testing::ScopedTempDir dir_{"sysfs"};
+  std::filesystem::path root_ = dir_.root();
 };
 
 }  // namespace flotilla::hal::navio2::testing

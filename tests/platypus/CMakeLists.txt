@@ -7,7 +7,7 @@ flotilla_add_test(platypus_test
     nmea_test.cpp
     platypus_platform_test.cpp
     serial_port_test.cpp
-  LIBS flotilla_platypus)
+  LIBS flotilla_platypus flotilla_test_support)
 # Issue 9: the same waypoint mission on hal=sim and on the Platypus backend against a pty board emulator.
 flotilla_add_test(platypus_sil_vs_hardware_test
   SOURCES sil_vs_hardware_test.cpp

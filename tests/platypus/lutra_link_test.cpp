@@ -1,36 +1,30 @@
 #include "hal/platypus/lutra_link.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <memory>
 
 #include "hal/platypus/lutra_codec.h"
+#include "tests/platypus/eboard_reports.h"
 #include "tests/platypus/fake_eboard.h"
+#include "tests/support/scoped_temp_dir.h"
 
 namespace flotilla::hal::platypus {
 namespace {
 
 using testing::FakeEboard;
-
-constexpr const char* kGpsLine =
-    "{\"s1\":{\"type\":\"gps\",\"data\":\"$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*"
-    "6A\"}}\n";
+using testing::kGpsFixReport;
 
 // The device path is a symlink in a temp dir, re-pointed at a new pty on replug (like udev's by-id links).
 class LutraLinkTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    char tmpl[] = "/tmp/flotilla-lutra-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-    device_ = dir_ / "ttyACM0";
+    device_ = dir_.root() / "ttyACM0";
     plug();
     link_ = std::make_unique<LutraLink>(LutraLinkConfig{device_.string(), kDefaultBaud, 3.0, 1.0});
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   void plug() {
     board_ = std::make_unique<FakeEboard>();
@@ -45,7 +39,7 @@ class LutraLinkTest : public ::testing::Test {
     link_->poll(now_s, /*timeout_ms=*/200);
   }
 
-  std::filesystem::path dir_;
+  flotilla::testing::ScopedTempDir dir_{"lutra"};
   std::filesystem::path device_;
   std::unique_ptr<FakeEboard> board_;
   std::unique_ptr<LutraLink> link_;
@@ -55,7 +49,7 @@ class LutraLinkTest : public ::testing::Test {
 TEST_F(LutraLinkTest, SurvivesGarbageAndSplitLines) {
   link_->poll(0.0, 0);
   ASSERT_TRUE(link_->connected()) << link_->last_error();
-  const std::string gps = kGpsLine;
+  const std::string gps = kGpsFixReport;
   board_says("Platypus e-board v4 booting...\n{\"s1\":{\"type\":\"gp", 0.1);
   EXPECT_FALSE(link_->telemetry().fix().has_value());
   board_says(gps.substr(gps.find("s\",")), 0.2);  // the rest of the split report
@@ -71,7 +65,7 @@ TEST_F(LutraLinkTest, SurvivesGarbageAndSplitLines) {
 // Tests that a board that stops reporting is declared silent after silent_after_s.
 TEST_F(LutraLinkTest, DetectsSilentBoard) {
   link_->poll(0.0, 0);
-  board_says(kGpsLine, 1.0);
+  board_says(kGpsFixReport, 1.0);
   link_->poll(3.9, 0);
   EXPECT_FALSE(link_->board_silent(3.9));
   link_->poll(4.1, 0);
@@ -93,7 +87,7 @@ TEST_F(LutraLinkTest, ReconnectsAfterUnplugAndReplug) {
   EXPECT_FALSE(link_->connected());  // 0.6 s after the last open attempt (at 0.0): reopen_s is 1 s
   link_->poll(1.1, 0);
   ASSERT_TRUE(link_->connected()) << link_->last_error();
-  board_says(kGpsLine, 1.2);
+  board_says(kGpsFixReport, 1.2);
   EXPECT_TRUE(link_->telemetry().fix().has_value());
   EXPECT_EQ(link_->stats().opens, 2u);
 }

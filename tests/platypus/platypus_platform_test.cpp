@@ -9,16 +9,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/platypus/eboard_reports.h"
 #include "tests/platypus/fake_eboard.h"
+#include "tests/support/board_test.h"
 
 namespace flotilla::hal::platypus {
 namespace {
 
 using testing::FakeEboard;
-
-constexpr const char* kFixAtOrigin =
-    "{\"s1\":{\"type\":\"gps\",\"data\":\"$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*"
-    "6A\"}}\n";
+using testing::kGpsFixReport;
 
 std::string compass(double deg) {
   return "{\"s5\":{\"type\":\"imu\",\"data\":\"" + std::to_string(deg) + "\"}}\n";
@@ -33,16 +32,14 @@ nlohmann::json last_line(const std::string& bytes) {
                                nullptr, false);
 }
 
-class PlatypusPlatformTest : public ::testing::Test {
+class PlatypusPlatformTest : public flotilla::testing::BoardTest<testing::kFixLat, testing::kFixLon> {
  protected:
   void make(LutraDrive drive = LutraDrive::kThrustRudder) {
     ASSERT_TRUE(board.ok());
     PlatypusConfig config;
     config.link.device = board.slave_path();
     config.drive = drive;
-    auto frame = EnuFrame::create(GeoPoint{48.1173, 11.0 + 31.0 / 60.0, 0.0});
-    ASSERT_TRUE(frame.ok()) << frame.error();
-    auto p = PlatypusPlatform::create(config, frame.value());
+    auto p = PlatypusPlatform::create(config, frame());
     ASSERT_TRUE(p.ok()) << p.error();
     boat = std::move(p).value();
     boat->sense(0.0);  // opens the port
@@ -50,7 +47,7 @@ class PlatypusPlatformTest : public ::testing::Test {
   }
   // The board reports a fix and a compass heading, then the loop senses at now_s.
   void board_reports(double compass_deg, double now_s) {
-    ASSERT_TRUE(board.send(std::string(kFixAtOrigin) + compass(compass_deg)));
+    ASSERT_TRUE(board.send(std::string(kGpsFixReport) + compass(compass_deg)));
     sense_until_lines(2, now_s);
   }
   // Senses at `now_s` until `n` more lines have arrived (the pty may deliver them a little later), up to 2 s.

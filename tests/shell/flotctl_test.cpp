@@ -9,13 +9,17 @@
 #include "daemon/shell_commands.h"
 #include "daemon/shell_server.h"
 #include "flotilla/version.h"
+#include "shell_server_test.h"
 #include "shell_test_support.h"
+#include "tests/support/test_files.h"
 
 extern char** environ;
 
 namespace flotilla::daemon {
 namespace {
 
+using flotilla::testing::file_text;
+using testing::lines_of;
 using testing::TempDir;
 using testing::test_key;
 using testing::write_key_file;
@@ -25,13 +29,6 @@ struct ProcessResult {
   std::string out;
   std::string err;
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Runs the built flotctl with `args` (stdin from `input`), under the cross emulator if there is one.
 ProcessResult run_flotctl(const std::vector<std::string>& args, const std::string& input = "") {
@@ -58,32 +55,19 @@ ProcessResult run_flotctl(const std::vector<std::string>& args, const std::strin
     if (::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
   }
   posix_spawn_file_actions_destroy(&actions);
-  run.out = slurp(out_path);
-  run.err = slurp(err_path);
+  run.out = file_text(out_path);
+  run.err = file_text(err_path);
   return run;
 }
 
-class FlotctlTest : public ::testing::Test {
+class FlotctlTest : public testing::ShellServerTest {
  protected:
   void start(ShellConfig cfg = {}) {
-    ASSERT_TRUE(kb_.set("agent.boat1.location", std::vector<double>{1.5, 2.0}).ok());
-    Status s = ShellServer::create(kb_, cfg, {}, server_);
-    ASSERT_TRUE(s.ok()) << s.message();
-    ASSERT_TRUE(server_->start().ok());
+    ASSERT_NO_FATAL_FAILURE(ShellServerTest::start(cfg));
     port_ = std::to_string(server_->bound_port());
   }
-  kb::KnowledgeBase kb_{kb::writer_id_for("boat1")};
-  std::unique_ptr<ShellServer> server_;
-  std::string port_;
+  std::string port_;  // as flotctl's -p takes it
 };
-
-// The lines of `text`.
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 constexpr char kLocation[] = "agent.boat1.location=[1.5,2.0]\n";
 

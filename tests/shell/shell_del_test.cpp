@@ -5,6 +5,7 @@
 #include "daemon/request_mac.h"
 #include "daemon/shell_commands.h"
 #include "daemon/shell_server.h"
+#include "shell_server_test.h"
 #include "shell_test_support.h"
 
 namespace flotilla::daemon {
@@ -14,7 +15,7 @@ using testing::TempDir;
 using testing::test_key;
 using testing::write_key_file;
 
-class ShellDelTest : public ::testing::Test {
+class ShellDelTest : public testing::ShellTest {
  protected:
   // A server (not started) over kb_ whose daemon owns agent.boat1.speed.
   std::unique_ptr<ShellServer> make(bool allow_set = true, std::string key_file = {}) {
@@ -25,16 +26,8 @@ class ShellDelTest : public ::testing::Test {
     hooks.owned_key = [](std::string_view key) {
       return key == "agent.boat1.speed" ? std::string("published every tick") : std::string();
     };
-    std::unique_ptr<ShellServer> server;
-    Status s = ShellServer::create(kb_, cfg, std::move(hooks), server);
-    EXPECT_TRUE(s.ok()) << s.message();
-    return server;
+    return create_server(cfg, std::move(hooks));
   }
-  std::string run(ShellServer& server, std::string_view request) {
-    return server.execute(request, /* loopback = */ true, /* authenticated = */ false);
-  }
-
-  kb::KnowledgeBase kb_{kb::writer_id_for("boat1")};
 };
 
 // Tests that del of a mistyped key lets set write it with another type (set alone refuses the change),

@@ -1,27 +1,21 @@
 #include <gtest/gtest.h>
 
 #include <set>
-#include <sstream>
 
 #include "daemon/shell_commands.h"
 #include "daemon/shell_server.h"
+#include "shell_server_test.h"
 #include "shell_test_support.h"
 
 namespace flotilla::daemon {
 namespace {
 
+using testing::lines_of;
 using testing::TempDir;
 using testing::test_key;
 using testing::write_key_file;
 
-std::vector<std::string> lines_of(const std::string& reply) {
-  std::vector<std::string> out;
-  std::istringstream in(reply);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-class ShellExecuteTest : public ::testing::Test {
+class ShellExecuteTest : public testing::ShellTest {
  protected:
   // A server (not started) over kb_ with `cfg`; its hooks record the last algorithm switch.
   std::unique_ptr<ShellServer> make(ShellConfig cfg = {}) {
@@ -33,16 +27,9 @@ class ShellExecuteTest : public ::testing::Test {
       switched_args_ = args;
       return Status();
     };
-    std::unique_ptr<ShellServer> server;
-    Status s = ShellServer::create(kb_, cfg, std::move(hooks), server);
-    EXPECT_TRUE(s.ok()) << s.message();
-    return server;
-  }
-  std::string run(ShellServer& server, std::string_view request, bool loopback = true) {
-    return server.execute(request, loopback, /* authenticated = */ false);
+    return create_server(cfg, std::move(hooks));
   }
 
-  kb::KnowledgeBase kb_{kb::writer_id_for("boat1")};
   std::string switched_name_;
   AlgorithmArgs switched_args_;
 };

@@ -1,28 +1,26 @@
-// Helpers for the shell tests: a temporary directory, key files, and a UDP peer on loopback.
+// Helpers for the shell tests: a temporary directory, reply lines, key files, and a UDP peer on loopback.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "daemon/request_mac.h"
 #include "kb/unique_fd.h"
+#include "tests/support/scoped_temp_dir.h"
 
 namespace flotilla::daemon::testing {
 
-/// A fresh directory under $TMPDIR (or /tmp), removed with its files on destruction.
-class TempDir {
+/// A fresh folder /tmp/flotilla-shell-XXXXXX, removed with its files on destruction.
+class TempDir : public flotilla::testing::ScopedTempDir {
  public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+  TempDir() : ScopedTempDir("shell") {}
 };
+
+/// The lines of `text`, without their '\n' (a last line without one counts too).
+std::vector<std::string> lines_of(const std::string& text);
 
 /// A fixed test key (bytes 1..32).
 RequestKey test_key();

@@ -9,6 +9,7 @@
 
 #include "daemon/shell_commands.h"
 #include "daemon/shell_server.h"
+#include "shell_server_test.h"
 #include "shell_test_support.h"
 
 namespace flotilla::daemon {
@@ -16,18 +17,7 @@ namespace {
 
 using testing::UdpPeer;
 
-class ShellUdpTest : public ::testing::Test {
- protected:
-  void start(ShellConfig cfg = {}) {
-    ASSERT_TRUE(kb_.set("agent.boat1.location", std::vector<double>{1.5, 2.0}).ok());
-    Status s = ShellServer::create(kb_, cfg, {}, server_);
-    ASSERT_TRUE(s.ok()) << s.message();
-    ASSERT_TRUE(server_->start().ok());
-    ASSERT_NE(server_->bound_port(), 0);
-  }
-  kb::KnowledgeBase kb_{kb::writer_id_for("boat1")};
-  std::unique_ptr<ShellServer> server_;
-};
+class ShellUdpTest : public testing::ShellServerTest {};
 
 // Tests that a request datagram (with a trailing newline, as nc sends it) gets its reply datagram.
 TEST_F(ShellUdpTest, AnswersARequestDatagram) {

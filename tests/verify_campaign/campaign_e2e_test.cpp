@@ -40,15 +40,10 @@ std::string temp_dir(const std::string& name) {
 int run(const std::vector<std::string>& args, std::string* log = nullptr) {
   std::string cmd = kFlotilla;
   for (const auto& a : args) cmd += " '" + a + "'";
-  const std::string out = fs::temp_directory_path() / ("flotilla-e2e-log-" + std::to_string(::getpid()));
-  const int rc = std::system((cmd + " > " + out + " 2>&1").c_str());
-  if (log != nullptr) {
-    std::ifstream f(out);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    *log = ss.str();
-  }
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  int code = -1;
+  const std::string out = flotilla::testing::run_shell(cmd, &code);
+  if (log != nullptr) *log = out;
+  return code;
 }
 
 // The JSON file at `path` (a summary.json); null when it is missing or not JSON.

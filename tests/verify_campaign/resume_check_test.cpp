@@ -3,10 +3,10 @@
 #include "verify/campaign/resume_check.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
+#include "tests/support/scoped_temp_dir.h"
 #include "verify/campaign/campaign_runner.h"
 #include "verify/sil/trial_setup.h"
 
@@ -26,12 +26,7 @@ class ResumeCheckTest : public ::testing::Test {
         "vehicle.a.role = vip\nvehicle.a.sim.boat.cruise_speed_mps = ${speed}\nvehicle.a.algorithm = hold\n",
         "t.conf", scenario_, errors);
     ASSERT_TRUE(errors.empty()) << errors.front();
-    dir_ = (fs::temp_directory_path() / ("flotilla-resume-" + std::to_string(::getpid()))).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    csv_ = dir_ + "/trials.csv";
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // The row run_trial() would write for `trial` (outcome aside).
   TrialRecord row(uint64_t trial) {
@@ -53,7 +48,9 @@ class ResumeCheckTest : public ::testing::Test {
   }
 
   Scenario scenario_;
-  std::string dir_, csv_;
+  flotilla::testing::ScopedTempDir tmp_{"resume"};
+  std::string dir_ = tmp_.path();
+  std::string csv_ = dir_ + "/trials.csv";
 };
 
 // Tests that the rows a campaign writes pass.

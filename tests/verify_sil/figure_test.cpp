@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "tests/support/test_files.h"
+#include "tests/verify_sil/outcome_header.h"
 #include "verify/sil/figure_script.h"
 #include "verify/sil/outcome_file.h"
 #include "verify/sil/trajectory_plot.h"
@@ -20,10 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using flotilla::testing::file_text;
-
-std::string temp_dir(const std::string& name) {
-  return flotilla::testing::make_temp_dir("figure-" + name);
-}
+using flotilla::testing::make_temp_dir;
 
 // Expects BASE.svg (XML) and BASE.png (a PNG signature) to exist and hold a drawing.
 void expect_svg_and_png(const std::string& base) {
@@ -63,7 +61,7 @@ const std::map<std::string, std::string> kRoles = {
 
 // Tests that outcome.csv has the documented header and names the failure, its time and the vehicles.
 TEST(OutcomeFile, NamesTheFailureItsTimeAndVehicles) {
-  const std::string dir = temp_dir("outcome");
+  const std::string dir = make_temp_dir("figure-outcome");
   algorithms::MissionOutcomeParams params;
   params.protector_radius_m = 1.5;
   ASSERT_TRUE(write_outcome_csv(dir, kRoles, params, picture_at_41()).ok());
@@ -71,17 +69,14 @@ TEST(OutcomeFile, NamesTheFailureItsTimeAndVehicles) {
   std::string header, row, extra;
   std::getline(f, header);
   std::getline(f, row);
-  EXPECT_EQ(header,
-            "outcome,failure_kind,first_failure_s,vehicles,first_exposure_failure_s,first_collision_s,"
-            "collided_pairs,longest_exposure_s,min_separation_m,protect_radius_m,camera_range_m,"
-            "collision_distance_m,exposure_s");
+  EXPECT_EQ(header, testing::kDocumentedOutcomeHeader);
   EXPECT_EQ(row, "failure,picture,41.3,cam+vip,41.3,,,2,2.5,1.5,30,1,2");
   EXPECT_FALSE(std::getline(f, extra));
 }
 
 // Tests that a collision names the pair that came first, and that no outcome removes a stale file.
 TEST(OutcomeFile, CollisionNamesTheFirstPairAndNoOutcomeRemovesTheFile) {
-  const std::string dir = temp_dir("collision");
+  const std::string dir = make_temp_dir("figure-collision");
   algorithms::MissionOutcome m;
   m.failed = m.collision_failed = true;
   m.first_failure_s = m.first_collision_s = 7.7;
@@ -98,7 +93,7 @@ TEST(OutcomeFile, CollisionNamesTheFirstPairAndNoOutcomeRemovesTheFile) {
 
 // Tests that the mission figure is written as SVG and PNG from poses.csv and outcome.csv.
 TEST(MissionFigure, WritesSvgAndPngWithTheFailure) {
-  const std::string dir = temp_dir("mission");
+  const std::string dir = make_temp_dir("figure-mission");
   write_poses(dir);
   ASSERT_TRUE(write_outcome_csv(dir, kRoles, {}, picture_at_41()).ok());
   const Status s = plot_trajectories(dir, dir + "/mission.png", "a picture at 41.3 s");
@@ -113,7 +108,7 @@ TEST(MissionFigure, WritesSvgAndPngWithTheFailure) {
 
 // Tests that a recording without outcome.csv (no outcome roles, or an older recording) is drawn too.
 TEST(MissionFigure, DrawsWithoutOutcome) {
-  const std::string dir = temp_dir("nooutcome");
+  const std::string dir = make_temp_dir("figure-nooutcome");
   write_poses(dir);
   const Status s = plot_trajectories(dir, dir + "/plain", "");
   ASSERT_TRUE(s.ok()) << s.message();
@@ -122,7 +117,7 @@ TEST(MissionFigure, DrawsWithoutOutcome) {
 
 // Tests that a row the script cannot read is reported with the file and line, and nothing is claimed.
 TEST(MissionFigure, BadRowIsNamed) {
-  const std::string dir = temp_dir("badrow");
+  const std::string dir = make_temp_dir("figure-badrow");
   write_poses(dir);
   std::ofstream(dir + "/poses.csv", std::ios::app) << "61,vip,vip,east,0,0,,,,0\n";
   const Status s = plot_trajectories(dir, dir + "/mission", "");
@@ -133,7 +128,7 @@ TEST(MissionFigure, BadRowIsNamed) {
 
 // Tests that a missing recording is named before any script runs.
 TEST(MissionFigure, MissingRecordingIsNamed) {
-  const std::string dir = temp_dir("missing");
+  const std::string dir = make_temp_dir("figure-missing");
   const Status s = plot_trajectories(dir, dir + "/mission", "");
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find(dir + "/poses.csv: cannot read"), std::string::npos) << s.message();
@@ -141,7 +136,7 @@ TEST(MissionFigure, MissingRecordingIsNamed) {
 
 // Tests that a missing interpreter gives one line naming what to install.
 TEST(FigureScript, MissingPythonNamesThePackage) {
-  const std::string dir = temp_dir("nopython");
+  const std::string dir = make_temp_dir("figure-nopython");
   write_poses(dir);
   ::setenv("FLOTILLA_PYTHON", "/nonexistent/python3", 1);
   const Status s = plot_trajectories(dir, dir + "/mission", "");
@@ -153,7 +148,7 @@ TEST(FigureScript, MissingPythonNamesThePackage) {
 
 // Tests that an interpreter without matplotlib gives the same advice (python3 -S -I sees no dist-packages).
 TEST(FigureScript, PythonWithoutMatplotlibNamesThePackage) {
-  const std::string dir = temp_dir("nompl");
+  const std::string dir = make_temp_dir("figure-nompl");
   write_poses(dir);
   const std::string wrapper = dir + "/bare-python";
   std::ofstream(wrapper) << "#!/bin/sh\nexec /usr/bin/python3 -S -I \"$@\"\n";

@@ -16,9 +16,7 @@
 namespace flotilla::verify {
 namespace {
 
-std::string temp_dir() {
-  return flotilla::testing::make_temp_dir("launcher");
-}
+using flotilla::testing::make_temp_dir;
 
 // Three holding quadcopters, 20 simulated seconds: vip, photographer in range, a protector between them.
 Scenario mini_scenario() {
@@ -68,7 +66,7 @@ size_t line_count(const std::string& path) {
 // Tests that every daemon starts at one epoch after all are initialised: each ran about all of its 200
 // ticks (none joined late and skipped ahead), the monitor lost nothing, and the mission is scored.
 TEST(FleetLauncher, StartHandshakeRunsEveryVehicleFromTimeZero) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   const Scenario s = mini_scenario();
   MissionResult r;
   ASSERT_TRUE(
@@ -89,7 +87,7 @@ TEST(FleetLauncher, StartHandshakeRunsEveryVehicleFromTimeZero) {
 // from every vehicle's truth samples, while no vehicle sent or received a `.truth` record, so an algorithm
 // asking its knowledge base for another vehicle's truth (agent.vip.truth) gets nothing.
 TEST(FleetLauncher, TruthReachesOnlyTheMonitor) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   const Scenario s = mini_scenario();
   MissionResult r;
   ASSERT_TRUE(
@@ -109,7 +107,7 @@ TEST(FleetLauncher, TruthReachesOnlyTheMonitor) {
 // Tests that a lock-stepped fleet at the highest time scale (faster than the machine) skips no tick and
 // stops together at the gate: mission 20 s + 2 s margin at 10 Hz opens 221 ticks at most.
 TEST(FleetLauncher, LockstepFleetSkipsNoTickAndStopsAtTheGate) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   Scenario s = mini_scenario();
   ASSERT_TRUE(s.lockstep);  // the default
   s.time_scale = 1000;
@@ -138,7 +136,7 @@ std::string domain_of(const std::string& conf) {
 // Tests that every mission gossips in a domain of its own (the scenario's plus a suffix unique on the
 // machine), so missions running at once ignore each other's datagrams as foreign.
 TEST(FleetLauncher, EachMissionHasItsOwnFleetDomain) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   const Scenario s = mini_scenario();
   std::string domains[2];
   for (int i = 0; i < 2; ++i) {
@@ -157,7 +155,7 @@ TEST(FleetLauncher, EachMissionHasItsOwnFleetDomain) {
 
 // Tests that lockstep refuses a fleet whose vehicles tick at different rates, naming both.
 TEST(FleetLauncher, LockstepNeedsOneLoopRate) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   Scenario s = mini_scenario();
   std::vector<ResolvedVehicle> vehicles = resolve(s);
   vehicles[1].settings["loop.hz"] = "20";
@@ -187,7 +185,7 @@ TEST(FleetLauncher, CheckFleetConfigFindsWhatADaemonWouldRefuse) {
 // Tests that a launch whose daemon lost its port ("Address already in use", another process bound it
 // between allocation and bind) is retried with fresh ports, and the mission then runs.
 TEST(FleetLauncher, RetriesALaunchWhenADaemonLostItsPort) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   const std::string wrapper =
       write_wrapper(dir, "echo 'flotillad: transport: bind 127.0.0.1:1: Address already in use' >&2; exit 1");
   const Scenario s = mini_scenario();
@@ -201,7 +199,7 @@ TEST(FleetLauncher, RetriesALaunchWhenADaemonLostItsPort) {
 
 // Tests that a daemon failing to start for another reason is an error at once (not retried).
 TEST(FleetLauncher, ADaemonThatCannotStartIsAnError) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   const std::string wrapper = write_wrapper(dir, "echo 'flotillad: hal: no such device' >&2; exit 1");
   const Scenario s = mini_scenario();
   MissionResult r;
@@ -215,7 +213,7 @@ TEST(FleetLauncher, ADaemonThatCannotStartIsAnError) {
 
 // Tests that a daemon dying mid-mission (after the start) makes the mission an error.
 TEST(FleetLauncher, ADaemonDyingMidMissionIsAnError) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("launcher");
   const std::string wrapper =
       write_wrapper(dir, std::string(FLOTILLAD_PATH) + " \"$@\" & sleep 0.4; kill -KILL $!; exit 137");
   Scenario s = mini_scenario();

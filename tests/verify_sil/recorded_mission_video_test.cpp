@@ -15,13 +15,8 @@
 #include "tests/support/test_files.h"
 namespace {
 
-std::string run(const std::string& cmd, int* code) {
-  return flotilla::testing::run_shell(cmd, code);
-}
-
-std::string temp_dir() {
-  return flotilla::testing::make_temp_dir("sil-video");
-}
+using flotilla::testing::make_temp_dir;
+using flotilla::testing::run_shell;
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -46,7 +41,7 @@ VideoCheck check_video(const std::string& dir, const std::string& render_options
                        const std::string& analyze_options) {
   VideoCheck result;
   int code = 0;
-  std::string out = run(
+  std::string out = run_shell(
       std::string(FLOTILLA_PATH) + " video render " + dir + "/m --out " + dir + "/m.avi " + render_options,
       &code);
   EXPECT_EQ(code, 0) << out;
@@ -69,9 +64,9 @@ VideoCheck check_video(const std::string& dir, const std::string& render_options
   }
   result.frames = truth_rows.size();
   EXPECT_GT(result.frames, 500u);
-  out = run(std::string(FLOTILLA_PATH) + " video analyze " + dir + "/m.avi --labels" + labels +
-                " --boat-length-m 1.1 --radii 1.5,3,5 --out " + dir + "/v " + analyze_options,
-            &code);
+  out = run_shell(std::string(FLOTILLA_PATH) + " video analyze " + dir + "/m.avi --labels" + labels +
+                      " --boat-length-m 1.1 --radii 1.5,3,5 --out " + dir + "/v " + analyze_options,
+                  &code);
   EXPECT_EQ(code, 0) << out;
   std::ifstream coverage(dir + "/v/coverage.csv");
   std::getline(coverage, line);  // header
@@ -130,12 +125,12 @@ VideoCheck check_video(const std::string& dir, const std::string& render_options
 // swap. (Plain hulls that overlap completely cannot be told apart afterwards, and SIL boats may pass through
 // each other, so their swap count is printed, not asserted.)
 TEST(RecordedMissionVideo, CoverageMatchesTruthAndMarkersKeepIdentities) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil-video");
   int code = 0;
   const std::string out =
-      run(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
-              "/scenarios/paparazzi-line.conf --set mission.duration_s=60 --out " + dir + "/m",
-          &code);
+      run_shell(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
+                    "/scenarios/paparazzi-line.conf --set mission.duration_s=60 --out " + dir + "/m",
+                &code);
   ASSERT_EQ(code, 0) << out;
   {
     SCOPED_TRACE("plain hulls, clean");

@@ -17,17 +17,12 @@
 #include <thread>
 
 #include "tests/support/test_files.h"
+#include "tests/verify_sil/outcome_header.h"
 namespace {
 
 using flotilla::testing::file_text;
-
-std::string run(const std::string& cmd, int* code) {
-  return flotilla::testing::run_shell(cmd, code);
-}
-
-std::string temp_dir() {
-  return flotilla::testing::make_temp_dir("sil");
-}
+using flotilla::testing::make_temp_dir;
+using flotilla::testing::run_shell;
 
 // A small 3-vehicle scenario so the test runs in a few seconds.
 std::string write_scenario(const std::string& dir, double duration_s) {
@@ -68,12 +63,12 @@ std::vector<pid_t> flotillad_with(const std::string& needle) {
 
 // Tests that the demo scenario's 6 daemons exchange positions, the recording exists and the plot is written.
 TEST(SilE2E, DemoScenarioRunsSixGossipingDaemons) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil");
   int code = 0;
-  const std::string out =
-      run(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR + "/scenarios/demo-hold-waypoints.conf" +
-              " --set mission.duration_s=60 --out " + dir + "/demo",
-          &code);
+  const std::string out = run_shell(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
+                                        "/scenarios/demo-hold-waypoints.conf" +
+                                        " --set mission.duration_s=60 --out " + dir + "/demo",
+                                    &code);
   ASSERT_EQ(code, 0) << out;
   EXPECT_NE(out.find("status=ok"), std::string::npos) << out;
   EXPECT_EQ(out.find(" NO\n"), std::string::npos) << "a vehicle lacked another's location:\n" << out;
@@ -103,7 +98,7 @@ TEST(SilE2E, DemoScenarioRunsSixGossipingDaemons) {
   EXPECT_EQ(directions.size(), 3u);
   struct stat st {};
 
-  const std::string plot = run(std::string(FLOTILLA_PATH) + " plot " + dir + "/demo", &code);
+  const std::string plot = run_shell(std::string(FLOTILLA_PATH) + " plot " + dir + "/demo", &code);
   ASSERT_EQ(code, 0) << plot;
   EXPECT_NE(plot.find("plot=" + dir + "/demo/mission.svg\nplot=" + dir + "/demo/mission.png"),
             std::string::npos)
@@ -117,29 +112,26 @@ TEST(SilE2E, DemoScenarioRunsSixGossipingDaemons) {
 // Tests that a failing mission leaves outcome.csv (what, when, between whom) beside poses.csv, and that
 // `flotilla plot --out` writes the figure marking it as SVG and PNG.
 TEST(SilE2E, FailingMissionWritesItsOutcomeForThePlot) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil");
   int code = 0;
   // tiny-guard with the guard far away: the photographer gets its picture after exposure_s (2 s).
   const std::string out =
-      run(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
-              "/tests/verify_campaign/tiny-guard.conf --set vehicle.guard.sim.start=40,0" +
-              " --set vehicle.cam.sim.start=10,0 --out " + dir + "/run",
-          &code);
+      run_shell(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
+                    "/tests/verify_campaign/tiny-guard.conf --set vehicle.guard.sim.start=40,0" +
+                    " --set vehicle.cam.sim.start=10,0 --out " + dir + "/run",
+                &code);
   ASSERT_EQ(code, 0) << out;
   ASSERT_NE(out.find("failure=picture at_s="), std::string::npos) << out;
   std::ifstream outcome(dir + "/run/outcome.csv");
   std::string header, row;
   std::getline(outcome, header);
   std::getline(outcome, row);
-  EXPECT_EQ(header,
-            "outcome,failure_kind,first_failure_s,vehicles,first_exposure_failure_s,first_collision_s,"
-            "collided_pairs,longest_exposure_s,min_separation_m,protect_radius_m,camera_range_m,"
-            "collision_distance_m,exposure_s");
+  EXPECT_EQ(header, flotilla::verify::testing::kDocumentedOutcomeHeader);
   EXPECT_TRUE(row.starts_with("failure,picture,2")) << row;
   EXPECT_NE(row.find(",cam+vip,"), std::string::npos) << row;
   EXPECT_TRUE(row.ends_with(",3,30,1,2")) << row;  // protect radius 3 m, camera range 30 m, ..., exposure 2 s
-  const std::string plot =
-      run(std::string(FLOTILLA_PATH) + " plot " + dir + "/run --out " + dir + "/fig.png --title tiny", &code);
+  const std::string plot = run_shell(
+      std::string(FLOTILLA_PATH) + " plot " + dir + "/run --out " + dir + "/fig.png --title tiny", &code);
   ASSERT_EQ(code, 0) << plot;
   const std::string svg = file_text(dir + "/fig.svg");
   EXPECT_TRUE(svg.starts_with("<?xml")) << svg.substr(0, 80);
@@ -152,18 +144,18 @@ TEST(SilE2E, FailingMissionWritesItsOutcomeForThePlot) {
 
 // Tests that a scenario error is reported with file, line and key, exit code 2, and nothing starts.
 TEST(SilE2E, BadScenarioExitsTwo) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil");
   std::ofstream(dir + "/bad.conf") << "vehicle.a.loop.hz = 0\n";
   int code = 0;
   const std::string out =
-      run(std::string(FLOTILLA_PATH) + " sil " + dir + "/bad.conf --out " + dir + "/o", &code);
+      run_shell(std::string(FLOTILLA_PATH) + " sil " + dir + "/bad.conf --out " + dir + "/o", &code);
   EXPECT_EQ(code, 2);
   EXPECT_NE(out.find(dir + "/bad.conf:1: vehicle.a.loop.hz"), std::string::npos) << out;
 }
 
 // Tests that killing the launcher with SIGKILL takes every child daemon with it (no orphans).
 TEST(SilE2E, SigkillOfLauncherLeavesNoOrphans) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil");
   const std::string scenario = write_scenario(dir, 3600);
   const std::string out = dir + "/orphans";
   pid_t launcher = fork();
@@ -190,7 +182,7 @@ TEST(SilE2E, SigkillOfLauncherLeavesNoOrphans) {
 // Tests that a mission whose vehicle is killed with SIGKILL part-way is reported as an error, never scored as
 // a success or failure from the part that ran: outcome=error, status=error, exit 1 (issue 15, defect 19).
 TEST(SilE2E, SigkillOfAVehicleIsAnErrorNotAnOutcome) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil");
   const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/boats/tight-short.conf";
   const std::string out = dir + "/cut";
   const std::string summary = dir + "/stdout.txt";
@@ -236,7 +228,7 @@ std::vector<std::string> split(const std::string& line) {
 
 // Tests that a mission's true trajectory does not depend on the time scale (virtual time drives everything).
 TEST(SilE2E, SameSeedSameTrajectoryAtAnyTimeScale) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil");
   std::ofstream(dir + "/one.conf")
       << "mission.duration_s = 8\ndefaults.log.level = warn\n"
       << "vehicle.a.sim.start = 0,0\nvehicle.a.sim.seed = 5\n"
@@ -247,9 +239,9 @@ TEST(SilE2E, SameSeedSameTrajectoryAtAnyTimeScale) {
     int code = 0;
     const std::string o = dir + "/s" + std::to_string(i);
     const std::string out =
-        run(std::string(FLOTILLA_PATH) + " sil " + dir +
-                "/one.conf --set mission.time_scale=" + std::to_string(scales[i]) + " --out " + o,
-            &code);
+        run_shell(std::string(FLOTILLA_PATH) + " sil " + dir +
+                      "/one.conf --set mission.time_scale=" + std::to_string(scales[i]) + " --out " + o,
+                  &code);
     ASSERT_EQ(code, 0) << out;
     std::ifstream poses(o + "/poses.csv");
     std::string line;
@@ -283,15 +275,15 @@ std::string field(const std::string& out, const std::string& name) {
 // Tests that one trial of a Paparazzi scenario, run twice with `flotilla sil --trial K --seed S`, gives
 // byte-identical recordings (merged poses, every vehicle's poses and knowledge deltas) and the same digest.
 TEST(SilE2E, SameTrialRepeatsByteForByte) {
-  const std::string dir = temp_dir();
+  const std::string dir = make_temp_dir("sil");
   const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/boats/tight-short.conf";
   std::string outs[2];
   for (int i = 0; i < 2; ++i) {
     int code = 0;
-    outs[i] =
-        run(std::string(FLOTILLA_PATH) + " sil " + scenario +
-                " --trial 4 --seed 9 --set mission.duration_s=60 --out " + dir + "/r" + std::to_string(i),
-            &code);
+    outs[i] = run_shell(std::string(FLOTILLA_PATH) + " sil " + scenario +
+                            " --trial 4 --seed 9 --set mission.duration_s=60 --out " + dir + "/r" +
+                            std::to_string(i),
+                        &code);
     ASSERT_EQ(code, 0) << outs[i];
   }
   EXPECT_EQ(field(outs[0], "digest").size(), 32u) << outs[0];
