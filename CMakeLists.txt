@@ -19,6 +19,9 @@ option(FLOTILLA_HOST_TOOLS "Build host-side tools (verify/, uses OpenCV)" ${_hos
 option(FLOTILLA_BENCH "Build Google Benchmark programs in bench/" ${_host_default})
 option(FLOTILLA_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(FLOTILLA_SANITIZE "Comma list of sanitizers, e.g. address,undefined" "")
+# A static host flotillad starts faster (no dynamic loader; a SIL campaign starts one per vehicle per trial).
+# ARM builds are static anyway (toolchains/). Needs the static libccd that scripts/setup builds.
+option(FLOTILLA_STATIC_DAEMON "Link the host flotillad statically" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)

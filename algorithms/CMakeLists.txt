@@ -10,7 +10,8 @@ add_library(flotilla_geometry STATIC
   track_predictor.cpp
 )
 target_include_directories(flotilla_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flotilla_geometry PUBLIC Eigen3::Eigen ccd_lib PRIVATE flotilla_warnings)
+# libccd is an implementation detail of ccd_intersection.cpp: no public header includes it.
+target_link_libraries(flotilla_geometry PUBLIC Eigen3::Eigen PRIVATE ccd_lib flotilla_warnings)
 
 # flotilla_algorithms: the MAPE-K algorithm interface, its factory and the built-in algorithms.
 add_library(flotilla_algorithms STATIC

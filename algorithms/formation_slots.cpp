@@ -32,7 +32,8 @@ GeometryStatus validate(const FormationParams& params, std::size_t count) {
 // Offset (in buffers) of the j-th slot on a layer: 0,-1,+1,-2,... or, staggered, -0.5,+0.5,-1.5,+1.5,...
 double layer_offset_buffers(std::size_t j, bool staggered) {
   if (!staggered) return formation_side_index(j);
-  const double magnitude = static_cast<double>(j / 2) + 0.5;
+  const std::size_t pair = j / 2;  // slots 2k and 2k+1 sit k + 0.5 buffers either side
+  const double magnitude = static_cast<double>(pair) + 0.5;
   return (j % 2 == 0) ? -magnitude : magnitude;
 }
 

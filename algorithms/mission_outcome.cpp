@@ -49,7 +49,7 @@ const char* failure_kind(const MissionOutcome& outcome) {
 GeometryResult<MissionOutcomeAccumulator> MissionOutcomeAccumulator::create(
     const MissionOutcomeParams& params) {
   using Result = GeometryResult<MissionOutcomeAccumulator>;
-  for (GeometryStatus status :
+  for (const GeometryStatus& status :
        {check_range("camera_range_m", params.camera_range_m, 0.0, kMaxCameraRangeM, /* low_open = */ true),
         check_range("exposure_s", params.exposure_s, 0.0, kMaxExposureS, false),
         check_range("protector_radius_m", params.protector_radius_m, 0.0, kMaxVehicleDistanceM, false),

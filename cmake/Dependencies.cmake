@@ -10,7 +10,8 @@ add_library(sodium_static STATIC IMPORTED GLOBAL)
 set_target_properties(sodium_static PROPERTIES IMPORTED_LOCATION ${SODIUM_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${SODIUM_INCLUDE_DIR})
 
-# libccd: static for ARM (FLOTILLA_CCD_ROOT from the toolchain), Debian's shared one on the host.
+# libccd: static from FLOTILLA_CCD_ROOT (ARM toolchains; the host preset, for its static flotillad), else
+# Debian's shared one (sanitizer and fuzz builds).
 if(FLOTILLA_CCD_ROOT)
   find_library(CCD_LIBRARY NAMES libccd.a PATHS ${FLOTILLA_CCD_ROOT}/lib NO_DEFAULT_PATH REQUIRED)
   set(CCD_INCLUDE_DIR ${FLOTILLA_CCD_ROOT}/include)

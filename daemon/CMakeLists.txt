@@ -25,3 +25,6 @@ target_link_libraries(flotilla_daemon PUBLIC flotilla_kb flotilla_algorithms flo
 
 add_executable(flotillad main.cpp)
 target_link_libraries(flotillad PRIVATE flotilla_daemon flotilla_version flotilla_warnings)
+if(FLOTILLA_STATIC_DAEMON AND NOT CMAKE_CROSSCOMPILING)
+  target_link_options(flotillad PRIVATE -static)
+endif()

@@ -7,7 +7,7 @@
 
 namespace flotilla::daemon {
 
-AlgorithmSelector::AlgorithmSelector(kb::KnowledgeBase& kb, std::string agent_id)
+AlgorithmSelector::AlgorithmSelector(kb::KnowledgeBase& kb, const std::string& agent_id)
     : kb_(kb),
       agent_key_("agent." + agent_id + ".algorithm"),
       error_(kb.handle(agent_key_ + ".error")),

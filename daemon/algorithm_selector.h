@@ -18,7 +18,7 @@ namespace flotilla::daemon {
 class AlgorithmSelector {
  public:
   /// Watches the keys of `agent_id` in `kb`.
-  AlgorithmSelector(kb::KnowledgeBase& kb, std::string agent_id);
+  AlgorithmSelector(kb::KnowledgeBase& kb, const std::string& agent_id);
 
   /// Installs the start algorithm (from the config) and publishes agent.{id}.algorithm.active.
   void install(std::unique_ptr<algorithms::Algorithm> algorithm);

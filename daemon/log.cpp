@@ -20,9 +20,13 @@ constexpr const char* kPriority[] = {"<3>", "<4>", "<6>", "<7>"};
 bool detect_journal() {
   const char* stream = std::getenv("JOURNAL_STREAM");
   if (stream == nullptr) return false;
-  unsigned long long device = 0, inode = 0;
-  char extra = 0;
-  if (std::sscanf(stream, "%llu:%llu%c", &device, &inode, &extra) != 2) return false;
+  // "DEVICE:INODE", both decimal, nothing else.
+  char* end = nullptr;
+  const unsigned long long device = std::strtoull(stream, &end, 10);
+  if (end == stream || *end != ':') return false;
+  const char* second = end + 1;
+  const unsigned long long inode = std::strtoull(second, &end, 10);
+  if (end == second || *end != '\0') return false;
   struct stat st {};
   if (::fstat(2, &st) != 0) return false;
   return static_cast<unsigned long long>(st.st_dev) == device &&

@@ -1,6 +1,6 @@
 #include "daemon/platform_factory.h"
 
-#include <cstdlib>
+#include <charconv>
 
 #include "daemon/retrying_platform.h"
 #include "hal/dronecan/dronecan_platform.h"
@@ -105,8 +105,13 @@ Status make_dronecan(const Config& c, const hal::EnuFrame& frame, PlatformPtr& o
   d.drive = c.text("dronecan.mode") == "thrust_rudder" ? hal::dronecan::CanDrive::kThrustRudder
                                                        : hal::dronecan::CanDrive::kDifferential;
   const std::vector<std::string> escs = c.list("dronecan.esc_indices");  // 1 or 2 items 0..19 (validated)
-  d.left_esc = escs.empty() ? 0u : static_cast<unsigned>(std::atoi(escs[0].c_str()));
-  d.right_esc = escs.size() < 2 ? d.left_esc : static_cast<unsigned>(std::atoi(escs[1].c_str()));
+  auto esc = [](const std::string& item) {
+    unsigned index = 0;
+    std::from_chars(item.data(), item.data() + item.size(), index);
+    return index;
+  };
+  d.left_esc = escs.empty() ? 0u : esc(escs[0]);
+  d.right_esc = escs.size() < 2 ? d.left_esc : esc(escs[1]);
   d.rudder_actuator_id = static_cast<uint8_t>(c.integer("dronecan.rudder_actuator_id"));
   d.esc_reversible = c.boolean("dronecan.esc_reversible");
   d.full_thrust_speed_mps = c.real("dronecan.full_thrust_speed_mps");

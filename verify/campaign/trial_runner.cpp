@@ -56,7 +56,7 @@ TrialRecord run_trial(const Scenario& scenario, uint64_t seed, uint64_t trial, c
     if (!scenario.derived_inputs) return;
     for (const std::string& name : derived_input_names()) r.inputs.emplace_back(name, "");
   };
-  if (Status s = drawn; !s.ok()) {
+  if (const Status& s = drawn; !s.ok()) {
     for (const auto& [name, spec] : scenario.inputs) r.inputs.emplace_back(name, "");
     blank_derived();
     r.error = "inputs: " + s.message();

@@ -427,7 +427,7 @@ int run_merge_command(const std::vector<std::string>& args) {
     std::fputs("usage: flotilla merge OUT SHARD_DIR...\n", stderr);
     return 2;
   }
-  const std::string out = args[0];
+  const std::string& out = args[0];
   const std::vector<std::string> dirs(args.begin() + 1, args.end());
   MergedTrials merged;
   CampaignRule rule;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <optional>
 
@@ -13,8 +14,14 @@ namespace {
 std::optional<Eigen::Vector2d> start_of(const ResolvedVehicle& v) {
   auto it = v.settings.find("sim.start");
   if (it == v.settings.end()) return std::nullopt;
-  double x = 0, y = 0;
-  if (std::sscanf(it->second.c_str(), "%lf,%lf", &x, &y) != 2 || !std::isfinite(x) || !std::isfinite(y))
+  // "x,y" or "x,y,z": the first two numbers.
+  const char* text = it->second.c_str();
+  char* end = nullptr;
+  const double x = std::strtod(text, &end);
+  if (end == text || *end != ',') return std::nullopt;
+  const char* second = end + 1;
+  const double y = std::strtod(second, &end);
+  if (end == second || (*end != '\0' && *end != ',') || !std::isfinite(x) || !std::isfinite(y))
     return std::nullopt;
   return Eigen::Vector2d(x, y);
 }
