@@ -72,7 +72,6 @@ TEST(FleetLauncher, StartHandshakeRunsEveryVehicleFromTimeZero) {
   ASSERT_TRUE(
       run_mission(s, resolve(s), LaunchOptions{FLOTILLAD_PATH, dir + "/m", false, 0, nullptr}, r).ok());
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.monitor_drops, 0u);
   ASSERT_TRUE(r.outcome.has_value());
   EXPECT_FALSE(r.outcome->failed);  // the guard blocks the line of sight throughout
   ASSERT_EQ(r.vehicles.size(), 3u);

@@ -49,14 +49,13 @@ int64_t mono_ns() {
   return int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
 }
 
-// Binds the monitor to 127.0.0.1:0, then binds `count` probe sockets to 127.0.0.1:0 at once (so the kernel
+// Binds `count` probe sockets to 127.0.0.1:0 at once (so the kernel
 // hands out distinct free ports) and releases them for the daemons. Campaigns run missions in parallel
 // threads: a port released here could be handed to another mission of this process before its daemon binds,
 // so ports handed out recently are never reused, and a probe that lands on one is closed at once rather than
 // held (holding it would make that mission's daemon fail to bind). Everything in this process that binds
 // port 0 for a mission goes through here.
-Status allocate_ports(size_t count, const std::string& domain, std::vector<uint16_t>& ports,
-                      std::unique_ptr<FleetMonitor>& monitor) {
+Status allocate_ports(size_t count, std::vector<uint16_t>& ports) {
   static std::mutex mutex;
   static std::deque<uint16_t> recent;  // the last kRecent ports handed out by this process
   constexpr size_t kRecent = 8192;
@@ -68,14 +67,6 @@ Status allocate_ports(size_t count, const std::string& domain, std::vector<uint1
   auto is_recent = [&](uint16_t port) {
     return std::find(recent.begin(), recent.end(), port) != recent.end();
   };
-  for (int attempts = 0; !monitor; ++attempts) {
-    if (attempts > 1000) return Status::error("monitor: cannot bind a loopback UDP port not in use");
-    std::unique_ptr<FleetMonitor> m;
-    if (Status s = FleetMonitor::create(domain, 0, m); !s.ok())
-      return Status::error("monitor: " + s.message());
-    if (!is_recent(m->port())) monitor = std::move(m);
-  }
-  remember(monitor->port());
   std::vector<UniqueFd> held;
   for (int attempts = 0; ports.size() < count; ++attempts) {
     if (attempts > 100000) return Status::error("cannot allocate distinct loopback UDP ports");
@@ -245,7 +236,7 @@ enum class Launch { kWaiting, kRetry, kFailed };
 // Lockstep needs one loop.hz for the whole fleet (the gate counts ticks). The gate opens up to the mission
 // plus kLockstepMarginS (every vehicle's clock is seen past the end, and the fleet stops there while the
 // launcher collects its figures), and never more than kLockstepLeadS ahead of the slowest clock the monitor
-// has seen: a launcher starved of CPU then holds the fleet back instead of overflowing the monitor's socket.
+// has seen: a launcher starved of CPU then holds the fleet back (its truth pipes never fill up).
 constexpr double kLockstepMarginS = 2.0;
 constexpr double kLockstepLeadS = 20.0;
 
@@ -308,7 +299,8 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
   fleet = Fleet{};
   std::vector<uint16_t> ports;
   const std::string domain = mission_domain(scenario.domain);
-  if (Status s = allocate_ports(vehicles.size() * 2, domain, ports, fleet.monitor); !s.ok()) return s;
+  if (Status s = allocate_ports(vehicles.size() * 2, ports); !s.ok()) return s;
+  fleet.monitor = std::make_unique<FleetMonitor>();
   std::vector<Child>& children = fleet.children;
   children.resize(vehicles.size());
   for (size_t i = 0; i < vehicles.size(); ++i) {
@@ -338,9 +330,9 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
   }
   for (size_t i = 0; i < vehicles.size(); ++i) {
     Child& c = children[i];
-    std::string peers = "127.0.0.1:" + std::to_string(fleet.monitor->port());
+    std::string peers;
     for (const Child& o : children) {
-      if (&o != &c) peers += ",127.0.0.1:" + std::to_string(o.gossip_port);
+      if (&o != &c) peers += (peers.empty() ? "" : ",") + ("127.0.0.1:" + std::to_string(o.gossip_port));
     }
     std::map<std::string, std::string> conf = vehicles[i].settings;
     conf.try_emplace("hal", "sim");
@@ -383,7 +375,6 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
     l->lead(0);
     fleet.lockstep = std::move(l);
   }
-  if (Status s = fleet.monitor->start(); !s.ok()) return Status::error("monitor: " + s.message());
   for (Child& c : children) {
     c.pid = spawn(options.flotillad, c, fleet.lockstep ? fleet.lockstep->fd.get() : -1);
     c.epoch_read.reset();   // the child has its copies
@@ -394,7 +385,7 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
   const auto t0 = Clock::now();
   for (size_t initialized = 0; initialized < children.size();) {
     initialized += await_notify(children, "X_FLOTILLA_INITIALIZED=1", &Child::initialized);
-    (void)fleet.monitor->receive();
+    fleet.monitor->receive();
     for (Child& c : children) {
       reap(c, false);
       if (!c.exited) continue;
@@ -500,7 +491,7 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
   const auto ready_t0 = Clock::now();
   for (size_t ready = 0; ready < children.size() && !failed;) {
     ready += await_notify(children, "READY=1", &Child::ready);
-    (void)monitor->receive();
+    monitor->receive();
     if (any_crashed()) failed = true;
     if (seconds_since(ready_t0) > 15.0 && ready < children.size()) {
       result.error = "vehicles not ready within 15 s";
@@ -513,10 +504,10 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
   }
 
   // Run until every vehicle's clock has reached the mission length (in lockstep: until the whole fleet waits
-  // at its last tick), reading the monitor's socket every few milliseconds (its buffer holds far more than
-  // arrives in between).
+  // at its last tick), reading the truth pipes every few milliseconds (each holds far more than arrives in
+  // between).
   while (!failed) {
-    (void)monitor->receive();
+    monitor->receive();
     const double t = monitor->min_time_s(ids);
     result.sim_seconds = std::max(result.sim_seconds, t);
     if (fleet.lockstep) fleet.lockstep->lead(t);
@@ -555,7 +546,7 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
       }
     }
     result.vehicles.push_back(v);
-    (void)monitor->receive();
+    monitor->receive();
   }
   // Stop cleanly, then make sure.
   for (Child& c : children) {
@@ -568,7 +559,7 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
       reap(c, false);
       all = all && c.exited;
     }
-    (void)monitor->receive();
+    monitor->receive();
     if (!all) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   for (size_t i = 0; i < children.size(); ++i) {
@@ -582,9 +573,7 @@ Status run_mission(const Scenario& scenario, const std::vector<ResolvedVehicle>&
     result.ticks += result.vehicles[i].ticks;
     result.overruns += result.vehicles[i].overruns;
   }
-  (void)monitor->receive();  // the last words: truth pipes read to their end
-  result.monitor_drops = monitor->kernel_drops();
-  monitor->stop();
+  monitor->receive();  // the last words: truth pipes read to their end
 
   std::map<std::string, std::string> roles;
   for (const Child& c : children) roles[c.id] = c.role;

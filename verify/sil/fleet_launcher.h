@@ -1,7 +1,7 @@
 // Runs one mission: one flotillad process per vehicle on loopback ports allocated without collisions, a
-// gossip monitor, a start handshake (every daemon initialised, then one epoch for tick 0 through
-// loop.epoch_fd), readiness through the systemd notify protocol, a clean stop after mission.duration_s
-// simulated seconds, and no orphans (children die with the launcher: PR_SET_PDEATHSIG).
+// monitor of their truth pipes, a start handshake (every daemon initialised, then one epoch for tick 0
+// through loop.epoch_fd), readiness through the systemd notify protocol, a clean stop after
+// mission.duration_s simulated seconds, and no orphans (children die with the launcher: PR_SET_PDEATHSIG).
 #pragma once
 
 #include <atomic>
@@ -46,8 +46,6 @@ struct MissionResult {
   std::optional<algorithms::MissionOutcome> outcome;
   uint64_t ticks = 0, overruns = 0;             ///< summed over vehicles
   std::map<std::string, size_t> truth_samples;  ///< truth samples the monitor received, per vehicle id
-  uint64_t monitor_drops =
-      0;  ///< gossip datagrams the monitor's socket dropped (only its pacing view: truth has its own pipe)
   /// truth_digest() of every truth sample received: in lockstep the same binaries, scenario, seed and trial
   /// give the same digest (docs/VERIFY.md, "Deterministic trials").
   std::string digest;

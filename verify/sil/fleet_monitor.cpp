@@ -3,39 +3,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
 #include "daemon/truth_channel.h"
 
 namespace flotilla::verify {
-
-Status FleetMonitor::create(const std::string& domain, uint16_t port, std::unique_ptr<FleetMonitor>& out) {
-  std::unique_ptr<FleetMonitor> m(new FleetMonitor());
-  m->kb_ = std::make_unique<kb::KnowledgeBase>(kb::writer_id_for("monitor"));
-  kb::TransportConfig tc;
-  tc.agent_id = "monitor";
-  tc.domain = domain;
-  tc.bind_host = "127.0.0.1";
-  tc.port = port;
-  tc.warn_unauthenticated = false;  // a loopback-only listener of the launcher's own fleet
-  tc.receive_thread = false;        // receive() from the launcher's thread: no wake-up per datagram
-  if (Status s = kb::GossipTransport::create(*m->kb_, tc, m->transport_); !s.ok()) return s;
-  out = std::move(m);
-  return Status();
-}
-
-FleetMonitor::~FleetMonitor() {
-  stop();
-}
-
-Status FleetMonitor::start() {
-  return transport_->start();
-}
-
-void FleetMonitor::stop() {
-  if (transport_) transport_->stop();
-}
 
 Status FleetMonitor::add_truth_pipe(const std::string& id, UniqueFd pipe) {
   const int flags = ::fcntl(pipe.get(), F_GETFL);
@@ -45,7 +19,7 @@ Status FleetMonitor::add_truth_pipe(const std::string& id, UniqueFd pipe) {
   return Status();
 }
 
-void FleetMonitor::read_truth_pipes() {
+void FleetMonitor::receive() {
   std::vector<daemon::TruthRecord> records;
   for (TruthPipe& p : truth_pipes_) {
     if (!p.fd) continue;
@@ -65,30 +39,21 @@ void FleetMonitor::read_truth_pipes() {
     if (records.empty()) continue;
     std::lock_guard<std::mutex> guard(mutex_);
     std::vector<TruthSample>& track = truth_[p.id];
-    for (const daemon::TruthRecord& r : records)
+    double& latest = latest_s_.try_emplace(p.id, records.front().t_s).first->second;
+    for (const daemon::TruthRecord& r : records) {
       track.push_back(TruthSample{r.t_s, r.x_m, r.y_m, r.heading_rad});
+      latest = std::max(latest, r.t_s);
+    }
   }
 }
 
-size_t FleetMonitor::receive() {
-  read_truth_pipes();
-  return transport_->receive_pending();
-}
-
-uint64_t FleetMonitor::kernel_drops() const {
-  return transport_->kernel_drops();
-}
-
-uint16_t FleetMonitor::port() const {
-  return transport_->bound_port();
-}
-
 double FleetMonitor::min_time_s(const std::vector<std::string>& ids) const {
+  std::lock_guard<std::mutex> guard(mutex_);
   double least = -1;
   for (size_t i = 0; i < ids.size(); ++i) {
-    auto t = kb_->get_double("agent." + ids[i] + ".time");
-    if (!t) return -1;
-    least = i == 0 ? *t : std::min(least, *t);
+    auto it = latest_s_.find(ids[i]);
+    if (it == latest_s_.end()) return -1;
+    least = i == 0 ? it->second : std::min(least, it->second);
   }
   return least;
 }

@@ -1,17 +1,15 @@
-// The verification monitor: a knowledge base of its own that subscribes to the fleet's gossip (as DEMETER's
-// probes did: the vehicles' clocks, which pace the launcher) and every vehicle's truth samples
-// {t, x, y, heading}, read from the vehicle's own truth pipe (sil.truth_fd, daemon/truth_channel.h): truth
-// is not in the knowledge base, so no vehicle can read another's.
+// The verification monitor: every vehicle's truth samples {t, x, y, heading}, read from the vehicle's own
+// truth pipe (sil.truth_fd, daemon/truth_channel.h). Truth is not in the knowledge base, so no vehicle can
+// read another's; and the monitor needs no gossip: a vehicle writes a sample at each of its gossip sends, so
+// the latest sample's time is that vehicle's clock as DEMETER's probes saw it (what paces the launcher).
 #pragma once
 
 #include <map>
-#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
-#include "kb/gossip_transport.h"
-#include "kb/knowledge_base.h"
+#include "kb/status.h"
 #include "kb/unique_fd.h"
 
 namespace flotilla::verify {
@@ -21,31 +19,18 @@ struct TruthSample {
   double t_s = 0, x_m = 0, y_m = 0, heading_rad = 0;
 };
 
-/// Has no thread of its own: the owner calls receive() often enough for the socket's receive buffer (4 MB,
-/// thousands of datagrams) to hold what arrives in between; kernel_drops() says if it did not.
+/// Has no thread of its own: the owner calls receive() now and then. A pipe that fills up makes its writer
+/// wait (no sample is dropped); the launcher's lockstep lead keeps the fleet from getting that far ahead.
 class FleetMonitor {
  public:
-  /// Listens on 127.0.0.1:`port` (0 = any) for gossip of `domain`. Sends nothing (it has no peers).
-  [[nodiscard]] static Status create(const std::string& domain, uint16_t port,
-                                     std::unique_ptr<FleetMonitor>& out);
-  ~FleetMonitor();
-  [[nodiscard]] Status start();
-  void stop();
-  uint16_t port() const;
-
   /// Reads vehicle `id`'s truth records from `pipe`, the read end of its sil.truth_fd (made non-blocking
-  /// here). Call before start().
+  /// here).
   [[nodiscard]] Status add_truth_pipe(const std::string& id, UniqueFd pipe);
 
-  /// Applies every datagram waiting on the socket (clocks) and reads every truth record waiting in the
-  /// pipes, without blocking. Returns how many datagrams were read. One thread at a time.
-  size_t receive();
+  /// Reads every truth record waiting in the pipes, without blocking. One thread at a time.
+  void receive();
 
-  /// Datagrams the kernel dropped because the monitor did not read in time (its view of the clocks lagged;
-  /// truth is not affected).
-  uint64_t kernel_drops() const;
-
-  /// The smallest agent.{id}.time over `ids`, or -1 if one has not been heard of yet.
+  /// The smallest over `ids` of each vehicle's latest sample time, or -1 if one has sent none yet.
   double min_time_s(const std::vector<std::string>& ids) const;
 
   /// Every truth sample received so far, per agent id, in the order each vehicle wrote them (scoring orders
@@ -53,18 +38,15 @@ class FleetMonitor {
   std::map<std::string, std::vector<TruthSample>> truth() const;
 
  private:
-  FleetMonitor() = default;
-  std::unique_ptr<kb::KnowledgeBase> kb_;
-  std::unique_ptr<kb::GossipTransport> transport_;
   struct TruthPipe {
     std::string id;
     UniqueFd fd;
     std::string pending;  // bytes of a record not read whole yet
   };
   std::vector<TruthPipe> truth_pipes_;
-  void read_truth_pipes();
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<TruthSample>> truth_;
+  std::map<std::string, double> latest_s_;  // per id: the latest sample time, its clock
 };
 
 }  // namespace flotilla::verify
