@@ -49,7 +49,8 @@ GossipTransport::GossipTransport(KnowledgeBase& kb, const TransportConfig& confi
     : kb_(kb),
       config_(config),
       self_(writer_id_for(config.agent_id)),
-      faults_(config.fault_seed, config.drop_rate, config.duplicate_rate, config.delay_ms) {}
+      faults_(config.fault_seed, config.drop_rate, config.duplicate_rate, config.delay_ms),
+      inbox_(config.domain) {}
 
 Status GossipTransport::create(KnowledgeBase& kb, const TransportConfig& config,
                                std::unique_ptr<GossipTransport>& out) {

@@ -27,6 +27,7 @@ bool LockstepInbox::hold(std::span<const uint8_t> datagram) {
   GossipHeader h;
   size_t header_bytes = 0;
   if (parse_header(datagram, h, header_bytes) != WireError::kNone) return false;
+  if (!domain_.empty() && h.domain != domain_) return false;
   if (held_.size() >= kMaxHeld) return false;
   note_arrival(h.sender, h.sequence);
   held_.emplace(std::make_tuple(h.sender, h.sequence, arrival_++),

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <span>
+#include <string>
 #include <tuple>
 #include <unordered_map>
 #include <utility>
@@ -32,9 +33,13 @@ struct DeliveryLimit {
 /// Datagrams held for lockstep delivery, and which sequences of each sender have arrived. Single-threaded.
 class LockstepInbox {
  public:
+  /// Holds only datagrams of `domain` (empty: any). Another fleet's datagram that reaches the socket (a
+  /// reused port, a shared group) must not count as the arrival of a member's sequence.
+  explicit LockstepInbox(std::string domain = {}) : domain_(std::move(domain)) {}
+
   /// Takes a copy of `datagram` and notes its sender and sequence. Returns false, keeping nothing, when its
-  /// header does not parse (the caller hands it to the receiver at once, which counts the rejection) or when
-  /// kMaxHeld datagrams are already held.
+  /// header does not parse or names another domain (the caller hands it to the receiver at once, which
+  /// counts the rejection) or when kMaxHeld datagrams are already held.
   bool hold(std::span<const uint8_t> datagram);
 
   /// True when, for every limit, every sequence 1..through of that sender has arrived (held or released).
@@ -65,6 +70,7 @@ class LockstepInbox {
   std::vector<std::vector<uint8_t>> take(std::span<const DeliveryLimit> limits);
   void note_arrival(WriterId sender, uint64_t sequence);
 
+  std::string domain_;
   // Which sequences of a sender arrived: all of 1..through, plus the ones in `ahead`.
   struct Arrivals {
     uint64_t through = 0;

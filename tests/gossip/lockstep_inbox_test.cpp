@@ -11,9 +11,9 @@ constexpr WriterId kA = 300;
 constexpr WriterId kB = 200;
 
 // One datagram of `sender` with sequence `seq` (one record, so the bytes differ per datagram).
-std::vector<uint8_t> datagram(WriterId sender, uint64_t seq) {
+std::vector<uint8_t> datagram(WriterId sender, uint64_t seq, std::string_view domain = "flotilla") {
   GossipHeader h;
-  h.domain = "flotilla";
+  h.domain = domain;
   h.sender = sender;
   h.epoch = 1;
   const Record r{"fleet.x", static_cast<double>(seq), {seq, sender}};
@@ -80,6 +80,17 @@ TEST(LockstepInbox, RefusesAnUnparseableDatagram) {
   const std::vector<uint8_t> junk = {'F', 'L', 'G', 'S', 9};
   EXPECT_FALSE(inbox.hold(junk));
   EXPECT_EQ(inbox.held(), 0u);
+}
+
+// Tests that an inbox of one fleet refuses another fleet's datagram (a reused port, a shared group), so it
+// neither counts as the arrival of that sender's sequence nor is released as this fleet's.
+TEST(LockstepInbox, RefusesAnotherDomainsDatagram) {
+  LockstepInbox inbox("fleet-a");
+  EXPECT_FALSE(inbox.hold(datagram(kA, 1, "fleet-b")));
+  EXPECT_EQ(inbox.held(), 0u);
+  EXPECT_FALSE(inbox.complete(std::vector<DeliveryLimit>{{kA, 1}}));
+  EXPECT_TRUE(inbox.hold(datagram(kA, 1, "fleet-a")));
+  EXPECT_TRUE(inbox.complete(std::vector<DeliveryLimit>{{kA, 1}}));
 }
 
 }  // namespace

@@ -346,10 +346,22 @@ Status launch(const Scenario& scenario, const std::vector<ResolvedVehicle>& vehi
     }
     conf["agent.id"] = c.id;
     conf["fleet.domain"] = domain;
-    conf["transport.mode"] = "unicast";
-    conf["transport.bind"] = "127.0.0.1";
-    conf["transport.port"] = std::to_string(c.gossip_port);
-    conf["transport.peers"] = peers;
+    if (scenario.multicast) {
+      // One group and port per mission, from the first vehicle's port (never handed out twice at once);
+      // bound to the group address, so nothing but the group's datagrams reaches the daemons.
+      const uint16_t port = children[0].gossip_port;
+      const std::string group = "239.255." + std::to_string(port >> 8) + "." + std::to_string(port & 255);
+      conf["transport.mode"] = "multicast";
+      conf["transport.bind"] = group;
+      conf["transport.port"] = std::to_string(port);
+      conf["transport.group"] = group + ":" + std::to_string(port);
+      conf["transport.interface"] = "127.0.0.1";
+    } else {
+      conf["transport.mode"] = "unicast";
+      conf["transport.bind"] = "127.0.0.1";
+      conf["transport.port"] = std::to_string(c.gossip_port);
+      conf["transport.peers"] = peers;
+    }
     conf["shell.bind"] = "127.0.0.1";
     conf["shell.port"] = std::to_string(c.shell_port);
     conf["sim.time_scale"] = std::to_string(scenario.time_scale);

@@ -62,6 +62,10 @@ Status set_scenario_key(Scenario& s, Defaults& defaults, std::string_view key, s
     return number(key, value, 1, 86400, s.duration_s);
   } else if (key == "mission.time_scale") {
     return number(key, value, 0.1, kMaxTimeScale, s.time_scale);
+  } else if (key == "mission.transport") {
+    if (value != "multicast" && value != "unicast")
+      return Status::error("mission.transport: expected multicast or unicast");
+    s.multicast = value == "multicast";
   } else if (key == "mission.lockstep") {
     if (value != "true" && value != "false") return Status::error("mission.lockstep: expected true or false");
     s.lockstep = value == "true";

@@ -23,13 +23,16 @@ struct VehicleSpec {
 
 /// A whole scenario.
 struct Scenario {
-  std::string path;                   ///< where it was read from
-  std::string name;                   ///< mission.name (default: file name)
-  double duration_s = 300;            ///< mission.duration_s, simulated seconds
-  double time_scale = 50;             ///< mission.time_scale, simulated seconds per wall second
-  bool lockstep = true;               ///< mission.lockstep: one tick gate for the fleet (LockstepGate)
-  std::string domain = "sil";         ///< mission.domain
-  std::vector<VehicleSpec> vehicles;  ///< in order of first appearance
+  std::string path;         ///< where it was read from
+  std::string name;         ///< mission.name (default: file name)
+  double duration_s = 300;  ///< mission.duration_s, simulated seconds
+  double time_scale = 50;   ///< mission.time_scale, simulated seconds per wall second
+  bool lockstep = true;     ///< mission.lockstep: one tick gate for the fleet (LockstepGate)
+  /// mission.transport: how the fleet gossips on loopback. multicast (one send per exchange, a group of the
+  /// mission's own) or unicast (one send per peer, as a fleet without multicast would).
+  bool multicast = true;
+  std::string domain = "sil";                               ///< mission.domain
+  std::vector<VehicleSpec> vehicles;                        ///< in order of first appearance
   std::vector<std::pair<std::string, std::string>> inputs;  ///< input.NAME = spec, in file order
   algorithms::MissionOutcomeParams outcome;  ///< outcome.* (used when a vip and a photographer exist)
   /// mission.protector_count: how many protectors (the first N in file order) a trial launches; may hold
