@@ -49,6 +49,30 @@ std::string validate_esc_indices(std::string_view key, std::string_view value) {
   return {};
 }
 
+// dronecan.esc_node_ids: empty (learn from esc.Status sources) or node ids 1..127 separated by commas.
+std::string validate_node_ids(std::string_view key, std::string_view value) {
+  const std::string why = std::string(key) + ": \"" + std::string(value) +
+                          "\" must be empty or node ids 1..127 separated by commas";
+  std::string_view rest = value;
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    std::string_view item = rest.substr(0, comma);
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    if (item.empty() || item.size() > 3) return why;
+    int v = 0;
+    for (char c : item) {
+      if (c < '0' || c > '9') return why;
+      v = v * 10 + (c - '0');
+    }
+    if (v < 1 || v > 127) return why;
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+    if (rest.empty()) return why;  // trailing comma
+  }
+  return {};
+}
+
 // Bounds sit next to defaults (Redis habit). Keep docs/CONFIG.md in step: tests/daemon/config_doc_test.cpp
 // fails when they differ.
 constexpr std::array kKeys = {
@@ -236,6 +260,13 @@ constexpr std::array kKeys = {
               "esc.Status voltage reported as 0 % battery"},
     ConfigKey{"dronecan.battery_full_v", T::kDouble, "16.8", 0, 100, "V", false, "",
               "esc.Status voltage reported as 100 % battery"},
+    ConfigKey{"dronecan.esc_node_ids", T::kList, "", 0, 0, "", false, "",
+              "ESC node ids whose NodeStatus is watched; empty = every node that sends esc.Status",
+              &validate_node_ids},
+    ConfigKey{"dronecan.gnss_node_id", T::kInt, "0", 0, 127, "", false, "",
+              "GNSS node id whose NodeStatus is watched; 0 = the node that sends the first Fix2"},
+    ConfigKey{"dronecan.node_timeout_s", T::kDouble, "3", 0.5, 60, "s", false, "",
+              "a watched node without NodeStatus this long is offline (the DroneCAN spec says 3 s)"},
     ConfigKey{"dronecan.reopen_s", T::kDouble, "2", 0.05, 600, "s", false, "",
               "wait between attempts to open dronecan.iface, missing at start or lost later (down, removed)"},
     ConfigKey{"sim.*", T::kString, "", 0, 0, "", false, "",

@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "daemon/log.h"
 #include "daemon/retrying_platform.h"
 #include "hal/dronecan/dronecan_platform.h"
 #include "hal/geodesy.h"
@@ -105,13 +106,13 @@ Status make_dronecan(const Config& c, const hal::EnuFrame& frame, PlatformPtr& o
   d.drive = c.text("dronecan.mode") == "thrust_rudder" ? hal::dronecan::CanDrive::kThrustRudder
                                                        : hal::dronecan::CanDrive::kDifferential;
   const std::vector<std::string> escs = c.list("dronecan.esc_indices");  // 1 or 2 items 0..19 (validated)
-  auto esc = [](const std::string& item) {
+  auto parse_unsigned = [](const std::string& item) {
     unsigned index = 0;
     std::from_chars(item.data(), item.data() + item.size(), index);
     return index;
   };
-  d.left_esc = escs.empty() ? 0u : esc(escs[0]);
-  d.right_esc = escs.size() < 2 ? d.left_esc : esc(escs[1]);
+  d.left_esc = escs.empty() ? 0u : parse_unsigned(escs[0]);
+  d.right_esc = escs.size() < 2 ? d.left_esc : parse_unsigned(escs[1]);
   d.rudder_actuator_id = static_cast<uint8_t>(c.integer("dronecan.rudder_actuator_id"));
   d.esc_reversible = c.boolean("dronecan.esc_reversible");
   d.full_thrust_speed_mps = c.real("dronecan.full_thrust_speed_mps");
@@ -120,13 +121,26 @@ Status make_dronecan(const Config& c, const hal::EnuFrame& frame, PlatformPtr& o
   d.fix_timeout_s = c.real("dronecan.fix_timeout_s");
   d.battery_empty_v = c.real("dronecan.battery_empty_v");
   d.battery_full_v = c.real("dronecan.battery_full_v");
+  for (const std::string& item : c.list("dronecan.esc_node_ids"))  // each 1..127 (validated)
+    d.esc_node_ids.push_back(static_cast<uint8_t>(parse_unsigned(item)));
+  d.gnss_node_id = static_cast<uint8_t>(c.integer("dronecan.gnss_node_id"));
+  d.node_timeout_s = c.real("dronecan.node_timeout_s");
   if (Status s = hal::dronecan::validate_dronecan_config(d); !s.ok())
     return Status::error("hal=dronecan: " + s.message());
   const std::string iface = c.text("dronecan.iface");
+  // Kept across rebuilds: the node's uptime and transfer ids continue, learned ESC/GNSS nodes stay watched.
+  auto carry = std::make_shared<hal::dronecan::DroneCanCarryOver>();
+  carry->log = [](bool fault, const std::string& line) {
+    if (fault) {
+      log_warn("hal=dronecan: " + line);
+    } else {
+      log_info("hal=dronecan: " + line);
+    }
+  };
   // The CAN socket opens on the loop's first sense(); an interface that is missing, down or lost later makes
   // the backend be rebuilt every dronecan.reopen_s.
-  auto build = [d, frame, iface](double now_s) -> BuildResult {
-    auto platform = hal::dronecan::DroneCanPlatform::open(d, frame, iface, now_s);
+  auto build = [d, frame, iface, carry](double now_s) -> BuildResult {
+    auto platform = hal::dronecan::DroneCanPlatform::open(d, frame, iface, now_s, carry);
     if (!platform.ok()) return BuildResult::failure(platform.error());
     return PlatformPtr(std::move(platform).value());
   };

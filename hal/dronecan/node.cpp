@@ -4,23 +4,36 @@
 
 namespace flotilla::hal::dronecan {
 
-Result<std::unique_ptr<Node>> Node::create(FrameTransport& transport, int node_id, uint64_t now_us) {
+Result<std::unique_ptr<Node>> Node::create(FrameTransport& transport, int node_id, uint64_t now_us,
+                                           std::shared_ptr<NodeContinuity> continuity) {
   if (node_id < 1 || node_id > kMaxNodeId) {
     return Result<std::unique_ptr<Node>>::failure("dronecan.node_id " + std::to_string(node_id) +
                                                   " out of range 1..127");
   }
+  if (!continuity) continuity = std::make_shared<NodeContinuity>();
+  if (!continuity->start_us) continuity->start_us = now_us;
   return Result<std::unique_ptr<Node>>(
-      std::unique_ptr<Node>(new Node(transport, static_cast<uint8_t>(node_id), now_us)));
+      std::unique_ptr<Node>(new Node(transport, static_cast<uint8_t>(node_id), std::move(continuity))));
 }
 
-Node::Node(FrameTransport& transport, uint8_t node_id, uint64_t now_us)
-    : transport_(transport), node_id_(node_id), start_us_(now_us) {
+Node::Node(FrameTransport& transport, uint8_t node_id, std::shared_ptr<NodeContinuity> continuity)
+    : transport_(transport), node_id_(node_id), continuity_(std::move(continuity)) {
   reassembler_.set_local_node(node_id);
+}
+
+uint32_t Node::uptime_sec(uint64_t now_us) const {
+  const uint64_t start_us = continuity_->start_us.value_or(now_us);
+  return now_us > start_us ? static_cast<uint32_t>((now_us - start_us) / 1'000'000) : 0;
+}
+
+uint8_t Node::next_transfer_id(uint16_t data_type_id) const {
+  auto it = continuity_->next_transfer_id.find(data_type_id);
+  return it == continuity_->next_transfer_id.end() ? 0 : it->second;
 }
 
 Status Node::broadcast(uint16_t data_type_id, uint64_t data_type_signature, std::span<const uint8_t> payload,
                        uint8_t priority) {
-  uint8_t& tid = next_transfer_id_[data_type_id];
+  uint8_t& tid = continuity_->next_transfer_id[data_type_id];
   Transfer t;
   t.id.kind = TransferKind::kMessage;
   t.id.priority = priority;
@@ -76,7 +89,7 @@ void Node::set_health(NodeStatus::Health health, NodeStatus::Mode mode) {
 
 void Node::publish_status_if_due(uint64_t now_us) {
   if (status_sent_ && now_us - last_status_us_ < NodeStatus::kPublishPeriodUs) return;
-  status_.uptime_sec = static_cast<uint32_t>((now_us - start_us_) / 1'000'000);
+  status_.uptime_sec = uptime_sec(now_us);
   // A refused frame is counted in tx_stats; the next period tries again.
   (void)publish(status_, /*priority=*/kDefaultPriority);
   // Keep a fixed cadence: advance by whole periods rather than drifting with the caller's jitter.

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -23,6 +24,15 @@ struct NodeTxStats {
   uint64_t send_failures = 0;  ///< transfers of which at least one frame was refused
 };
 
+/// What a node keeps across a rebuild of its backend (a new transport after a lost CAN interface): the
+/// instant its uptime counts from and the next transfer id of each data type. Without it a rebuilt node would
+/// restart its NodeStatus uptime at 0 (peers take that for a reboot) and its transfer ids at 0 (receivers may
+/// drop them as duplicates of the last ones they saw).
+struct NodeContinuity {
+  std::optional<uint64_t> start_us;              ///< uptime origin, microseconds; set by the first node
+  std::map<uint16_t, uint8_t> next_transfer_id;  ///< per data type id, 0..31
+};
+
 /// A DroneCAN node with a fixed node id. Not thread-safe: call from one thread (the HAL's I/O thread).
 class Node {
  public:
@@ -32,9 +42,12 @@ class Node {
   /// Called with each completed transfer of a subscribed type.
   using Handler = std::function<void(const Transfer&)>;
 
-  /// Creates a node on `transport` (which must outlive it) with `node_id`; `now_us` starts its uptime.
-  /// Fails if node_id is outside 1..127 ("dronecan.node_id 0 out of range 1..127").
-  static Result<std::unique_ptr<Node>> create(FrameTransport& transport, int node_id, uint64_t now_us);
+  /// Creates a node on `transport` (which must outlive it) with `node_id`; `now_us` starts its uptime unless
+  /// `continuity` already has an origin. The node reads and advances `continuity` (its uptime origin and
+  /// transfer ids), so a node created later on the same object continues where this one stopped; null means a
+  /// fresh one of its own. Fails if node_id is outside 1..127 ("dronecan.node_id 0 out of range 1..127").
+  static Result<std::unique_ptr<Node>> create(FrameTransport& transport, int node_id, uint64_t now_us,
+                                              std::shared_ptr<NodeContinuity> continuity = nullptr);
 
   /// Broadcasts a serialised message of `data_type_id`; the transfer id counts per data type.
   Status broadcast(uint16_t data_type_id, uint64_t data_type_signature, std::span<const uint8_t> payload,
@@ -59,6 +72,11 @@ class Node {
   /// Sets the health and mode reported from the next NodeStatus on (values are masked to their widths).
   void set_health(NodeStatus::Health health, NodeStatus::Mode mode);
 
+  /// Seconds since the uptime origin at `now_us` (what NodeStatus reports).
+  uint32_t uptime_sec(uint64_t now_us) const;
+  /// The transfer id the next broadcast of `data_type_id` will carry.
+  uint8_t next_transfer_id(uint16_t data_type_id) const;
+
   /// This node's id.
   uint8_t node_id() const { return node_id_; }
   /// Reception counters.
@@ -67,17 +85,16 @@ class Node {
   const NodeTxStats& tx_stats() const { return tx_stats_; }
 
  private:
-  Node(FrameTransport& transport, uint8_t node_id, uint64_t now_us);
+  Node(FrameTransport& transport, uint8_t node_id, std::shared_ptr<NodeContinuity> continuity);
   void publish_status_if_due(uint64_t now_us);
 
   FrameTransport& transport_;
   uint8_t node_id_;
-  uint64_t start_us_;
+  std::shared_ptr<NodeContinuity> continuity_;  // never null; start_us is set
   bool status_sent_ = false;
   uint64_t last_status_us_ = 0;
   NodeStatus status_;
   Reassembler reassembler_;
-  std::map<uint16_t, uint8_t> next_transfer_id_;
   std::map<uint16_t, Handler> handlers_;
   NodeTxStats tx_stats_;
 };

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "hal/dronecan/actuator_array_command.h"
 #include "hal/dronecan/esc_raw_command.h"
 #include "hal/dronecan/esc_status.h"
+#include "hal/dronecan/node_status.h"
 #include "tests/dronecan/dronecan_board_test.h"
 
 namespace flotilla::hal::dronecan {
@@ -18,7 +21,12 @@ class DroneCanPlatformTest : public testing::DroneCanBoardTest {
     DroneCanConfig config;
     config.drive = drive;
     config.rudder_actuator_id = 7;
-    auto p = DroneCanPlatform::create(config, frame(), boat_endpoint(), 0.0);
+    make(config);
+  }
+  void make(const DroneCanConfig& config) {
+    auto carry = std::make_shared<DroneCanCarryOver>();
+    carry->log = [this](bool fault, const std::string& line) { log.push_back((fault ? "W " : "I ") + line); };
+    auto p = DroneCanPlatform::create(config, frame(), boat_endpoint(), 0.0, carry);
     ASSERT_TRUE(p.ok()) << p.error();
     boat = std::move(p).value();
     attach_peers([this](const EscRawCommand& c) { esc_seen = c; });
@@ -36,6 +44,36 @@ class DroneCanPlatformTest : public testing::DroneCanBoardTest {
   }
   void listen(double now_s) { esc->spin(static_cast<uint64_t>(now_s * 1e6), 0); }
 
+  // `node` broadcasts a NodeStatus with `health` (mode operational).
+  static void heartbeat(Node& node, uint8_t health) {
+    NodeStatus status;
+    status.health = health;
+    ASSERT_TRUE(node.publish(status).ok());
+  }
+  // The ESC node sends esc.Status (the boat learns it as an ESC node) and a healthy heartbeat; the GPS node
+  // a fix and a healthy heartbeat; the boat senses at 0.1 s with nothing wrong.
+  void start_healthy() {
+    EscStatus s;
+    s.voltage_v = 15.0f;
+    ASSERT_TRUE(esc->publish(s).ok());
+    heartbeat(*esc, NodeStatus::kHealthOk);
+    heartbeat(*gps, NodeStatus::kHealthOk);
+    gps_fix(0.0f, 1.0f, 0.1);
+    ASSERT_EQ(boat->status(), kStatusOk);
+  }
+  // Fixes every 0.1 s from `from_s` to `to_s`; the nodes in `beating` also send a heartbeat (health OK)
+  // every 0.5 s.
+  void run(double from_s, double to_s, const std::vector<Node*>& beating) {
+    int n = 0;
+    for (double t = from_s; t <= to_s + 1e-9; t += 0.1, ++n) {
+      if (n % 5 == 0) {
+        for (Node* node : beating) heartbeat(*node, NodeStatus::kHealthOk);
+      }
+      gps_fix(0.0f, 1.0f, t);
+    }
+  }
+
+  std::vector<std::string> log;
   std::unique_ptr<DroneCanPlatform> boat;
   std::optional<EscRawCommand> esc_seen;
   std::optional<ActuatorArrayCommand> rudder_seen;
@@ -145,6 +183,104 @@ TEST_F(DroneCanPlatformTest, RefusedFramesAreReducedMovementNotLost) {
   link.queue_full = false;
   gps_fix(0.0f, 1.0f, 0.3);
   EXPECT_EQ(boat->status(), kStatusOk);
+}
+
+// Tests that an ESC node silent for more than dronecan.node_timeout_s (3 s) raises reduced movement, not
+// before, says why, logs it once, and clears when it is heard again.
+TEST_F(DroneCanPlatformTest, SilentEscNodeIsReducedMovementUntilHeard) {
+  make();
+  start_healthy();
+  run(0.2, 3.0, {gps.get()});  // the ESC was last heard at 0.1 s
+  EXPECT_EQ(boat->status(), kStatusOk) << "2.9 s of silence is not offline yet";
+  run(3.2, 3.2, {gps.get()});
+  EXPECT_EQ(boat->status(), kStatusOk | kStatusReducedMovement);
+  EXPECT_EQ(boat->node_problems(), "ESC node 121 offline (no NodeStatus for 3.1 s)");
+  run(3.3, 3.5, {gps.get()});
+  EXPECT_EQ(boat->node_health_stats().esc_node_faults, 1u);
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0], "W ESC node 121 offline (no NodeStatus for 3.1 s): status reduced movement");
+  run(3.6, 3.6, {gps.get(), esc.get()});
+  EXPECT_EQ(boat->status(), kStatusOk);
+  EXPECT_EQ(boat->node_problems(), "");
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[1], "I ESC node 121 usable again");
+}
+
+// Tests that an ESC node reporting health ERROR raises reduced movement at once, and OK clears it.
+TEST_F(DroneCanPlatformTest, EscNodeInErrorIsReducedMovement) {
+  make();
+  start_healthy();
+  heartbeat(*esc, NodeStatus::kHealthError);
+  gps_fix(0.0f, 1.0f, 0.2);
+  EXPECT_EQ(boat->status(), kStatusOk | kStatusReducedMovement);
+  EXPECT_EQ(boat->node_problems(), "ESC node 121 health ERROR");
+  heartbeat(*esc, NodeStatus::kHealthOk);
+  gps_fix(0.0f, 1.0f, 0.3);
+  EXPECT_EQ(boat->status(), kStatusOk);
+}
+
+// Tests that a GNSS node silent past the timeout raises reduced sensing even while its fixes still arrive,
+// and leaves movement alone.
+TEST_F(DroneCanPlatformTest, SilentGnssNodeIsReducedSensing) {
+  make();
+  start_healthy();
+  run(0.2, 3.0, {esc.get()});
+  EXPECT_EQ(boat->status(), kStatusOk);
+  run(3.2, 3.2, {esc.get()});
+  EXPECT_EQ(boat->status(), kStatusOk | kStatusReducedSensing);
+  EXPECT_EQ(boat->node_problems(), "GNSS node 120 offline (no NodeStatus for 3.1 s)");
+  EXPECT_EQ(boat->node_health_stats().gnss_node_faults, 1u);
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0], "W GNSS node 120 offline (no NodeStatus for 3.1 s): status reduced sensing");
+}
+
+// Tests that a GNSS node reporting health CRITICAL raises reduced sensing.
+TEST_F(DroneCanPlatformTest, GnssNodeCriticalIsReducedSensing) {
+  make();
+  start_healthy();
+  heartbeat(*gps, NodeStatus::kHealthCritical);
+  gps_fix(0.0f, 1.0f, 0.2);
+  EXPECT_EQ(boat->status(), kStatusOk | kStatusReducedSensing);
+  EXPECT_EQ(boat->node_problems(), "GNSS node 120 health CRITICAL");
+}
+
+// Tests that health WARNING on the ESC and the GNSS node raises nothing.
+TEST_F(DroneCanPlatformTest, WarningHealthRaisesNothing) {
+  make();
+  start_healthy();
+  heartbeat(*esc, NodeStatus::kHealthWarning);
+  heartbeat(*gps, NodeStatus::kHealthWarning);
+  gps_fix(0.0f, 1.0f, 0.2);
+  EXPECT_EQ(boat->status(), kStatusOk);
+  EXPECT_EQ(boat->node_problems(), "");
+}
+
+// Tests that an ESC node given in dronecan.esc_node_ids is watched from the start: one never heard is
+// offline after the timeout, although it never sent esc.Status.
+TEST_F(DroneCanPlatformTest, ConfiguredEscNodeNeverHeardIsOffline) {
+  DroneCanConfig config;
+  config.esc_node_ids = {122};
+  make(config);
+  heartbeat(*gps, NodeStatus::kHealthOk);
+  gps_fix(0.0f, 1.0f, 0.1);
+  EXPECT_EQ(boat->status(), kStatusOk);
+  run(0.2, 3.2, {gps.get(), esc.get()});
+  EXPECT_EQ(boat->status(), kStatusOk | kStatusReducedMovement);
+  EXPECT_EQ(boat->node_problems(), "ESC node 122 offline (no NodeStatus for 3.2 s)");
+}
+
+// Tests that bad node-watch settings are rejected naming the key.
+TEST(DroneCanConfigTest, RejectsBadNodeWatchSettings) {
+  DroneCanConfig c;
+  c.esc_node_ids = {121, 0};
+  EXPECT_EQ(validate_dronecan_config(c).message(), "dronecan.esc_node_ids 0 out of range 1..127");
+  c = DroneCanConfig{};
+  c.gnss_node_id = 128;
+  EXPECT_EQ(validate_dronecan_config(c).message(),
+            "dronecan.gnss_node_id 128 out of range 0..127 (0 = learn)");
+  c = DroneCanConfig{};
+  c.node_timeout_s = 0.0;
+  EXPECT_EQ(validate_dronecan_config(c).message(), "dronecan.node_timeout_s 0.000000 must be > 0");
 }
 
 // Tests that identical left and right ESC indices are rejected by name.
