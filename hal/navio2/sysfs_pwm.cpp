@@ -4,10 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstring>
-#include <thread>
 
 #include "kb/unique_fd.h"
 
@@ -37,23 +35,22 @@ Result<std::string> read_sysfs(const std::filesystem::path& path) {
 }
 
 Result<std::unique_ptr<SysfsPwm>> SysfsPwm::open(const std::filesystem::path& root, unsigned channel,
-                                                 uint64_t period_ns, int export_timeout_ms) {
+                                                 uint64_t period_ns) {
   using R = Result<std::unique_ptr<SysfsPwm>>;
   if (period_ns == 0) return R::failure("period_ns 0 must be positive");
   const std::filesystem::path dir = root / ("pwm" + std::to_string(channel));
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
-    Status s = write_sysfs(root / "export", std::to_string(channel));
-    if (!s.ok()) return R::failure(s.message());
-    // The kernel creates pwmN at once; udev may still be fixing permissions, so poll briefly.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(export_timeout_ms);
-    while (!std::filesystem::exists(dir / "period", ec)) {
-      if (std::chrono::steady_clock::now() >= deadline) {
-        return R::failure(dir.string() + " did not appear within " + std::to_string(export_timeout_ms) +
-                          " ms of export");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!std::filesystem::exists(dir / "period", ec)) {
+    // pwmN exists without its attributes only while the kernel/udev are still at it: do not export twice
+    // (the kernel answers EBUSY), just look again on the next attempt.
+    if (!std::filesystem::is_directory(dir, ec)) {
+      Status s = write_sysfs(root / "export", std::to_string(channel));
+      if (!s.ok()) return R::failure(s.message());
     }
+    // The kernel creates pwmN during the write; udev may still be fixing permissions. No waiting here (the
+    // loop thread runs this): a later attempt finds it.
+    if (!std::filesystem::exists(dir / "period", ec))
+      return R::failure(dir.string() + " did not appear after export (not ready yet)");
   }
   auto pwm = std::unique_ptr<SysfsPwm>(new SysfsPwm(dir, channel));
   if (Status s = pwm->set_enabled(false); !s.ok()) return R::failure(s.message());

@@ -3,7 +3,8 @@
 //   <root>/pwmN/period     period in nanoseconds
 //   <root>/pwmN/duty_cycle pulse width in nanoseconds (never above period; the kernel refuses that)
 //   <root>/pwmN/enable     "1" on, "0" off
-// The root is configurable (navio2.pwm_root) so tests run on a temporary directory tree.
+// The root is configurable (navio2.pwm_root) so tests run on a temporary directory tree. Opening never
+// sleeps: it runs on the loop thread (Navio2Platform::create, from hal::ReopeningPlatform's rebuilds).
 #pragma once
 
 #include <cstdint>
@@ -22,11 +23,12 @@ inline constexpr uint64_t kServoPeriodNs = 20'000'000;
 /// One exported PWM channel.
 class SysfsPwm {
  public:
-  /// Exports channel `channel` under `root` if pwmN does not exist yet, waiting up to `export_timeout_ms` for
-  /// the kernel to create it, then sets the period (duty 0, disabled). Fails naming the file and errno text.
+  /// Opens channel `channel` under `root` and sets the period (duty 0, disabled). Never waits: if pwmN is
+  /// missing it writes "N" to `root`/export once and looks once more; a channel the kernel (or udev) has not
+  /// finished yet fails with "<root>/pwmN did not appear after export (not ready yet)", and a later call (the
+  /// next rebuild, navio2.reopen_s on) finds it. Other failures name the file and errno text.
   static Result<std::unique_ptr<SysfsPwm>> open(const std::filesystem::path& root, unsigned channel,
-                                                uint64_t period_ns = kServoPeriodNs,
-                                                int export_timeout_ms = 1000);
+                                                uint64_t period_ns = kServoPeriodNs);
 
   /// Sets the pulse width in nanoseconds. Fails if above the period ("duty_ns 30000000 exceeds period_ns
   /// 20000000").

@@ -2,6 +2,7 @@
 // temporary tree: the PWM chip (or the GPS spidev) is lost after a good start and comes back.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -119,6 +120,29 @@ TEST_F(Navio2ReopenTest, SpidevLostIsReopenedWithNeutralOutputs) {
   gps_fix(1.0, 5.0);
   EXPECT_EQ(boat->status(), kStatusOk);
   EXPECT_EQ(boat->move_to(Position(30.0, 0.0, 0.0), 1.0), MoveStatus::kMoving);
+}
+
+// Tests that a PWM export the kernel never completes does not hold the loop thread: the build attempt returns
+// at once with the platform failed, and the boat comes up at a later attempt (navio2.reopen_s on) once the
+// channel directory appears.
+TEST_F(Navio2ReopenTest, UnfinishedPwmExportDoesNotBlockAndALaterAttemptSucceeds) {
+  std::filesystem::remove_all(t.root() / "pwmchip0/pwm1");
+  const auto start = std::chrono::steady_clock::now();
+  boat->sense(0.0);
+  // A behaviour bound, not a benchmark: the old code slept up to 1 s per channel here.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(50));
+  EXPECT_FALSE(boat->built());
+  EXPECT_EQ(boat->status(), kStatusFailed);
+  EXPECT_EQ(t.read("pwmchip0/export"), "1");
+  EXPECT_TRUE(logged((t.root() / "pwmchip0/pwm1").string() + " did not appear after export (not ready yet)"));
+  for (const char* f : {"period", "duty_cycle", "enable"}) t.write(std::string("pwmchip0/pwm1/") + f, "0\n");
+  boat->sense(kReopenS - 0.1);
+  EXPECT_FALSE(boat->built()) << "no attempt before navio2.reopen_s";
+  boat->sense(kReopenS);
+  ASSERT_TRUE(boat->built());
+  EXPECT_EQ(pwm(1, "duty_cycle"), "1500000");
+  EXPECT_EQ(pwm(1, "enable"), "1");
+  EXPECT_EQ(lines.back(), "hal=navio2: devices open after 1 failed attempt");
 }
 
 }  // namespace

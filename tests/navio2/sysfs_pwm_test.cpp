@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <thread>
+#include <filesystem>
 
 #include "tests/navio2/temp_tree.h"
 
@@ -72,29 +72,33 @@ TEST(SysfsPwm, LowersDutyBeforeShorterPeriod) {
   EXPECT_EQ(t.read("pwm0/period"), "1000000");
 }
 
-// Tests that a missing channel is exported, and open waits for the kernel to create it.
-TEST(SysfsPwm, ExportsAndWaitsForChannel) {
+// Tests that a missing channel is exported, that an export that has not produced the channel yet fails at
+// once (no waiting on the loop thread) naming the directory, and that a later open succeeds once it is there.
+TEST(SysfsPwm, UnfinishedExportFailsAtOnceAndALaterOpenSucceeds) {
   TempTree t;
   t.write("export", "");
-  std::thread kernel([&] {  // plays the kernel: creates pwm2 once "2" is written to export
-    for (int i = 0; i < 200 && t.read("export") != "2"; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    make_channel(t, 2);
-  });
-  auto pwm = SysfsPwm::open(t.root(), 2, kServoPeriodNs, /*export_timeout_ms=*/2000);
-  kernel.join();
-  ASSERT_TRUE(pwm.ok()) << pwm.error();
-  EXPECT_EQ(t.read("export"), "2");
-  EXPECT_EQ(t.read("pwm2/period"), "20000000");
+  const auto start = std::chrono::steady_clock::now();
+  auto pwm = SysfsPwm::open(t.root(), 5);
+  // A behaviour bound, not a benchmark: the old code slept up to 1 s here.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(50));
+  ASSERT_FALSE(pwm.ok());
+  EXPECT_EQ(pwm.error(), (t.root() / "pwm5").string() + " did not appear after export (not ready yet)");
+  EXPECT_EQ(t.read("export"), "5");
+  make_channel(t, 5);
+  auto later = SysfsPwm::open(t.root(), 5);
+  ASSERT_TRUE(later.ok()) << later.error();
+  EXPECT_EQ(t.read("pwm5/period"), "20000000");
 }
 
-// Tests that an export that never produces the channel times out with a message naming it.
-TEST(SysfsPwm, ExportTimeoutNamesDirectory) {
+// Tests that a channel directory without its attributes yet (udev still at work) is not exported a second
+// time.
+TEST(SysfsPwm, HalfCreatedChannelIsNotExportedAgain) {
   TempTree t;
   t.write("export", "");
-  auto pwm = SysfsPwm::open(t.root(), 5, kServoPeriodNs, /*export_timeout_ms=*/30);
+  std::filesystem::create_directories(t.root() / "pwm4");
+  auto pwm = SysfsPwm::open(t.root(), 4);
   ASSERT_FALSE(pwm.ok());
-  EXPECT_EQ(pwm.error(), (t.root() / "pwm5").string() + " did not appear within 30 ms of export");
+  EXPECT_EQ(t.read("export"), "");
 }
 
 // Tests that a root without an export file fails naming the file.
