@@ -235,6 +235,15 @@ constexpr std::array kKeys = {
     ConfigKey{
         "navio2.reopen_s", T::kDouble, "2", 0.05, 600, "s", false, "",
         "wait between attempts to open the GPS spidev and the PWM outputs, missing at start or lost later"},
+    ConfigKey{
+        "navio2.baro_i2c", T::kString, "/dev/i2c-1", 0, 0, "", false, "",
+        "I2C adapter of the MS5611 barometer; empty = none (missing or failing = status reduced sensing, "
+        "retried every 2 s)"},
+    ConfigKey{"navio2.baro_address", T::kEnum, "0x77", 0, 0, "", false, "0x77|0x76",
+              "I2C address of the MS5611 (0x77 with CSB low, as on the Navio2)"},
+    ConfigKey{"navio2.baro_qnh_pa", T::kDouble, "101325", 80000, 110000, "Pa", false, "",
+              "pressure at which agent.{id}.baro.altitude_m is 0 (101325 = ISA standard; the local QNH gives "
+              "height above sea level)"},
     ConfigKey{"dronecan.iface", T::kString, "can0", 0, 0, "", false, "",
               "SocketCAN interface (missing = status failed, reopened every dronecan.reopen_s)"},
     ConfigKey{"dronecan.node_id", T::kInt, "100", 1, 127, "", false, "", "this node's id, unique on the bus"},

@@ -19,6 +19,7 @@
 #include "daemon/platform_factory.h"
 #include "daemon/startup_check.h"
 #include "flotilla/version.h"
+#include "hal/reopening_platform.h"
 #include "kb/snapshot.h"
 
 namespace flotilla::daemon {
@@ -225,6 +226,22 @@ Status Daemon::switch_algorithm_request(const std::string& name,
   return Status();
 }
 
+namespace {
+
+// A backend's extra sensor values (hal=navio2's barometer, ...) as agent.{id}.<name>. hal::ReopeningPlatform
+// (hal=navio2|dronecan) does not forward them, so they are read from the backend it holds, if any.
+void publish_sensor_values(const hal::Platform& platform, const std::string& prefix, kb::KnowledgeBase& kb) {
+  const hal::Platform* source = &platform;
+  if (const auto* reopening = dynamic_cast<const hal::ReopeningPlatform*>(source))
+    source = reopening->backend();
+  if (source == nullptr) return;
+  for (const hal::SensorValue& v : source->sensor_values()) {
+    if (Status s = kb.set(prefix + std::string(v.name), kb::Value(v.value)); !s.ok()) log_warn(s.message());
+  }
+}
+
+}  // namespace
+
 void Daemon::publish_platform_state() {
   const hal::Pose pose = platform_->pose();
   kb_->set(location_,
@@ -236,6 +253,7 @@ void Daemon::publish_platform_state() {
     kb_->set(status_, static_cast<int64_t>(platform_->status()));
   }
   kb_->set(time_, timer_.now_s());
+  publish_sensor_values(*platform_, "agent." + agent_id_ + ".", *kb_);
   // A simulated vehicle's truth is kept for the monitor's own channel (send_knowledge()), not the KB.
   const std::optional<hal::Pose> truth = platform_->true_pose();
   if (truth) {

@@ -82,12 +82,16 @@ Status make_navio2(const Config& c, const hal::EnuFrame& frame, PlatformPtr& out
   n.battery.volt_multiplier = c.real("navio2.batt_volt_mult");
   n.battery.amps_per_volt = c.real("navio2.batt_amp_per_volt");
   n.battery.cells = static_cast<int>(c.integer("navio2.batt_cells"));
+  n.baro.i2c_device = c.text("navio2.baro_i2c");
+  n.baro.address = c.text("navio2.baro_address") == "0x76" ? 0x76 : 0x77;  // 0x77|0x76 (validated)
+  n.baro.qnh_pa = c.real("navio2.baro_qnh_pa");
   if (Status s = hal::navio2::validate_navio2_config(n); !s.ok())
     return Status::error("hal=navio2: " + s.message());
   const std::string spi_path = c.text("navio2.spi_gps");
   const auto spi_hz = static_cast<uint32_t>(c.integer("navio2.spi_speed_hz"));
   // Devices (spidev, PWM sysfs) open on the loop's first sense(), are retried until they do, and the backend
-  // is rebuilt the same way if one is lost later.
+  // is rebuilt the same way if one is lost later. The barometer's I2C adapter is opened (and retried) by the
+  // backend itself: a missing one is reduced sensing, not a failed build.
   auto build = [n, frame, spi_path, spi_hz](double /*now_s*/) -> BuildResult {
     auto spi = hal::navio2::SpiDevice::open(spi_path, spi_hz);
     if (!spi.ok()) return BuildResult::failure(spi.error());

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -36,6 +37,13 @@ struct Pose {
   Position position = Position::Zero();  ///< metres, fleet frame
   double heading_rad = 0.0;              ///< yaw, radians counter-clockwise from east (x axis), in (-pi, pi]
   double speed_mps = 0.0;                ///< ground speed, metres per second
+};
+
+/// One measured value beyond pose, battery and status (e.g. a barometer's pressure), which the daemon
+/// publishes as agent.{id}.<name>.
+struct SensorValue {
+  std::string_view name;  ///< static text, a KB key suffix with its unit: "baro.pressure_pa"
+  double value = 0.0;
 };
 
 /// A vehicle backend.
@@ -68,6 +76,10 @@ class Platform {
 
   /// Bit set of StatusFlag.
   virtual uint32_t status() const = 0;
+
+  /// Extra sensor values as of the last sense(), for the knowledge base; a sensor without a current reading
+  /// is left out (and shows as kStatusReducedSensing). Backends without extra sensors keep this default.
+  virtual std::vector<SensorValue> sensor_values() const { return {}; }
 
   /// Why a device this backend needs is lost (unplugged, removed or down: ENODEV, ENXIO, ENETDOWN, EIO, a
   /// vanished sysfs file, ...), or empty while its devices work. A lost backend reports kStatusFailed and

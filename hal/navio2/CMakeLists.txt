@@ -1,5 +1,6 @@
-# Navio2 (Raspberry Pi): u-blox UBX over spidev, sysfs PWM, RCIO ADC, MS5611 over I2C, Platform.
+# Navio2 (Raspberry Pi): u-blox UBX over spidev, sysfs PWM, RCIO ADC, MS5611 barometer over I2C, Platform.
 add_library(flotilla_navio2 STATIC
+  barometer.cpp
   i2c_bus.cpp
   ms5611.cpp
   navio2_platform.cpp

@@ -1,8 +1,6 @@
 #include "hal/navio2/ms5611.h"
 
-#include <chrono>
 #include <string>
-#include <thread>
 
 namespace flotilla::hal::navio2 {
 namespace {
@@ -59,12 +57,15 @@ Ms5611Reading ms5611_compensate(const Ms5611Prom& prom, uint32_t d1, uint32_t d2
   return Ms5611Reading{static_cast<double>(p), static_cast<double>(temp) / 100.0};
 }
 
-Result<std::unique_ptr<Ms5611>> Ms5611::open(I2cBus& bus, uint8_t address, Ms5611Osr osr) {
-  using R = Result<std::unique_ptr<Ms5611>>;
+Status Ms5611::reset(I2cBus& bus, uint8_t address) {
   const uint8_t reset = kCmdReset;
   if (Status s = bus.write_read(address, {&reset, 1}, {}); !s.ok())
-    return R::failure("MS5611 reset: " + s.message());
-  std::this_thread::sleep_for(std::chrono::milliseconds(3));  // datasheet: 2.8 ms reload after reset
+    return Status::error("MS5611 reset: " + s.message());
+  return Status{};
+}
+
+Result<std::unique_ptr<Ms5611>> Ms5611::open(I2cBus& bus, uint8_t address, Ms5611Osr osr) {
+  using R = Result<std::unique_ptr<Ms5611>>;
   Ms5611Prom prom{};
   for (size_t i = 0; i < prom.size(); ++i) {
     const uint8_t cmd = static_cast<uint8_t>(kCmdPromRead + 2 * i);
@@ -90,8 +91,9 @@ Result<std::unique_ptr<Ms5611>> Ms5611::open(I2cBus& bus, uint8_t address, Ms561
 }
 
 bool Ms5611::command(uint8_t cmd) {
-  if (!bus_.write_read(address_, {&cmd, 1}, {}).ok()) {
+  if (Status s = bus_.write_read(address_, {&cmd, 1}, {}); !s.ok()) {
     ++stats_.i2c_errors;
+    last_error_ = s.message();
     return false;
   }
   return true;
@@ -100,8 +102,9 @@ bool Ms5611::command(uint8_t cmd) {
 std::optional<uint32_t> Ms5611::read_adc() {
   const uint8_t cmd = kCmdAdcRead;
   uint8_t raw[3];
-  if (!bus_.write_read(address_, {&cmd, 1}, raw).ok()) {
+  if (Status s = bus_.write_read(address_, {&cmd, 1}, raw); !s.ok()) {
     ++stats_.i2c_errors;
+    last_error_ = s.message();
     return std::nullopt;
   }
   const uint32_t value = (static_cast<uint32_t>(raw[0]) << 16) | (raw[1] << 8) | raw[2];

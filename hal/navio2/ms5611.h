@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "hal/navio2/i2c_bus.h"
 #include "hal/result.h"
@@ -48,22 +49,34 @@ struct Ms5611Stats {
   uint64_t zero_adc = 0;  ///< ADC read returned 0 (conversion not finished or interrupted); cycle restarted
 };
 
-/// The driver: a non-blocking cycle of temperature then pressure conversions.
+/// Datasheet: after a reset the chip reloads its PROM within 2.8 ms; commands before that go unanswered.
+inline constexpr uint32_t kMs5611ResetUs = 2800;
+
+/// The driver: a non-blocking cycle of temperature then pressure conversions. Nothing here sleeps: a caller
+/// on the loop thread sends reset(), comes back at least kMs5611ResetUs later for open(), then calls update()
+/// from each tick (hal/navio2/barometer.h does exactly that).
 class Ms5611 {
  public:
-  /// Resets the chip (waits 3 ms), reads the PROM and checks its CRC. Fails on I2C errors, an all-zero or
-  /// all-ones PROM (no chip), or a CRC mismatch ("MS5611 PROM CRC 3, computed 7").
+  /// Sends the reset command; wait kMs5611ResetUs before open(). Fails on an I2C error ("MS5611 reset: ...").
+  static Status reset(I2cBus& bus, uint8_t address = kMs5611Address);
+
+  /// Reads the PROM of a chip reset at least kMs5611ResetUs ago and checks its CRC. Fails on I2C errors, an
+  /// all-zero or all-ones PROM (no chip), or a CRC mismatch ("MS5611 PROM CRC 3, computed 7").
   static Result<std::unique_ptr<Ms5611>> open(I2cBus& bus, uint8_t address = kMs5611Address,
                                               Ms5611Osr osr = Ms5611Osr::k4096);
 
   /// Advances the conversion cycle at `now_us` (monotonic microseconds); returns a reading each time a
-  /// temperature + pressure pair completes. Call at least every few milliseconds; never blocks.
+  /// temperature + pressure pair completes. Never blocks: a conversion started by one call is read by the
+  /// first call at least its conversion time later. A failed transfer is counted (stats().i2c_errors, message
+  /// in last_error()) and restarts the cycle.
   std::optional<Ms5611Reading> update(uint64_t now_us);
 
   /// The calibration read at open.
   const Ms5611Prom& prom() const { return prom_; }
   /// Counters.
   const Ms5611Stats& stats() const { return stats_; }
+  /// The message of the last failed transfer; empty if none failed.
+  const std::string& last_error() const { return last_error_; }
 
  private:
   enum class Phase : uint8_t { kIdle, kConvertingTemperature, kConvertingPressure };
@@ -80,6 +93,7 @@ class Ms5611 {
   uint64_t started_us_ = 0;
   uint32_t d2_ = 0;
   Ms5611Stats stats_;
+  std::string last_error_;
 };
 
 }  // namespace flotilla::hal::navio2

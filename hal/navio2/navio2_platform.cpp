@@ -10,6 +10,8 @@ namespace flotilla::hal::navio2 {
 namespace {
 
 constexpr unsigned kPwmChannels = 14;
+constexpr double kMinQnhPa = 80000.0;  // navio2.baro_qnh_pa bounds, as in daemon/config_table.cpp
+constexpr double kMaxQnhPa = 110000.0;
 
 std::string bad(const char* key, double value, const char* limit) {
   return std::string(key) + " " + std::to_string(value) + " " + limit;
@@ -43,12 +45,18 @@ Status validate_navio2_config(const Navio2Config& c) {
     return Status::error(bad("navio2.rudder_sign", c.rudder_sign, "must be 1 or -1"));
   if (!(c.fix_timeout_s > 0.0))
     return Status::error(bad("navio2.fix_timeout_s", c.fix_timeout_s, "must be > 0"));
+  if (c.baro.address != 0x76 && c.baro.address != 0x77)
+    return Status::error("navio2.baro_address " + std::to_string(c.baro.address) +
+                         " must be 0x76 (118) or 0x77 (119)");
+  if (!(c.baro.qnh_pa >= kMinQnhPa && c.baro.qnh_pa <= kMaxQnhPa))
+    return Status::error(bad("navio2.baro_qnh_pa", c.baro.qnh_pa, "must be in 80000..110000"));
   return Status{};
 }
 
 Result<std::unique_ptr<Navio2Platform>> Navio2Platform::create(const Navio2Config& config,
                                                                const EnuFrame& frame,
-                                                               std::unique_ptr<SpiTransport> gps_spi) {
+                                                               std::unique_ptr<SpiTransport> gps_spi,
+                                                               I2cOpener open_i2c) {
   using R = Result<std::unique_ptr<Navio2Platform>>;
   if (Status s = validate_navio2_config(config); !s.ok()) return R::failure(s.message());
   if (!gps_spi) return R::failure("navio2.spi_gps transport missing");
@@ -56,8 +64,8 @@ Result<std::unique_ptr<Navio2Platform>> Navio2Platform::create(const Navio2Confi
   if (!a.ok()) return R::failure(a.error());
   auto b = SysfsPwm::open(config.pwm_root, config.rudder_channel, config.pwm_period_ns);
   if (!b.ok()) return R::failure(b.error());
-  auto p = std::unique_ptr<Navio2Platform>(
-      new Navio2Platform(config, frame, std::move(gps_spi), std::move(a).value(), std::move(b).value()));
+  auto p = std::unique_ptr<Navio2Platform>(new Navio2Platform(
+      config, frame, std::move(gps_spi), std::move(a).value(), std::move(b).value(), std::move(open_i2c)));
   p->command(0.0, 0.0);  // neutral pulses before the outputs turn on
   p->write_pulses();
   if (!p->lost_.empty()) return R::failure(p->lost_);
@@ -71,7 +79,7 @@ Result<std::unique_ptr<Navio2Platform>> Navio2Platform::create(const Navio2Confi
 
 Navio2Platform::Navio2Platform(const Navio2Config& config, const EnuFrame& frame,
                                std::unique_ptr<SpiTransport> spi, std::unique_ptr<SysfsPwm> a,
-                               std::unique_ptr<SysfsPwm> b)
+                               std::unique_ptr<SysfsPwm> b, I2cOpener open_i2c)
     : config_(config),
       frame_(frame),
       spi_(std::move(spi)),
@@ -79,6 +87,8 @@ Navio2Platform::Navio2Platform(const Navio2Config& config, const EnuFrame& frame
       out_a_(std::move(a)),
       out_b_(std::move(b)),
       battery_(RcioAdc(config.adc_root), config.battery),
+      baro_(config.baro.i2c_device.empty() ? nullptr
+                                           : std::make_unique<Barometer>(config.baro, std::move(open_i2c))),
       drive_(config.guidance) {}
 
 Navio2Platform::~Navio2Platform() {
@@ -111,6 +121,7 @@ void Navio2Platform::sense(double now_s) {
     auto b = battery_.read();
     battery_reading_ = b.ok() ? std::optional<BatteryReading>(b.value()) : std::nullopt;
   }
+  if (baro_) baro_->update(now_s);  // one step: a conversion started now is read at the next sense()
   if (drive_.blind(fix_fresh())) command(0.0, 0.0);
   write_pulses();
 }
@@ -166,9 +177,17 @@ double Navio2Platform::battery_percent() const {
 uint32_t Navio2Platform::status() const {
   if (!lost_.empty()) return kStatusFailed;
   uint32_t s = kStatusOk;
-  if (!fix_fresh() || !battery_reading_) s |= kStatusReducedSensing;
+  if (!fix_fresh() || !battery_reading_ || (baro_ && !baro_->current())) s |= kStatusReducedSensing;
   if (drive_.moving()) s |= kStatusMoving;
   return s;
+}
+
+std::vector<SensorValue> Navio2Platform::sensor_values() const {
+  if (!baro_ || !baro_->current()) return {};
+  const BaroSample& b = *baro_->current();
+  return {{"baro.pressure_pa", b.pressure_pa},
+          {"baro.temperature_c", b.temperature_c},
+          {"baro.altitude_m", b.altitude_m}};
 }
 
 }  // namespace flotilla::hal::navio2

@@ -1,5 +1,6 @@
 // Navio2Platform: hal::Platform for a boat driven by a Raspberry Pi 3 + Navio2: position and velocity from
-// the u-blox NAV-PVT over SPI, thrusters/rudder on RCIO PWM outputs, battery from the RCIO ADC power module.
+// the u-blox NAV-PVT over SPI, thrusters/rudder on RCIO PWM outputs, battery from the RCIO ADC power module,
+// pressure, temperature and pressure altitude from the MS5611 barometer on I2C (sensor_values()).
 // Heading comes from the GPS velocity direction (the MPU9250 is not used yet), so it only updates while
 // moving. A PWM write or SPI transfer that fails makes the platform lost (lost_reason(), kStatusFailed):
 // hal::ReopeningPlatform then rebuilds it, which re-exports the channels and writes neutral before enabling.
@@ -11,9 +12,11 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hal/geodesy.h"
 #include "hal/guided_drive.h"
+#include "hal/navio2/barometer.h"
 #include "hal/navio2/rcio_adc.h"
 #include "hal/navio2/spi_device.h"
 #include "hal/navio2/sysfs_pwm.h"
@@ -50,6 +53,7 @@ struct Navio2Config {
   double min_course_speed_mps = 0.3;
   std::filesystem::path adc_root = "/sys/kernel/rcio/adc";  ///< navio2.adc_root
   BatteryConfig battery;
+  BarometerConfig baro;  ///< navio2.baro_*; an empty i2c_device means no barometer
   SurfaceGuidanceParams guidance;
 };
 
@@ -60,25 +64,32 @@ Status validate_navio2_config(const Navio2Config& config);
 class Navio2Platform final : public Platform {
  public:
   /// Opens the PWM channels (exported if needed, neutral pulse written, then enabled), takes `gps_spi` and
-  /// asks the receiver for NAV-PVT. Fails on an invalid config, a PWM error (naming the file) or an SPI
-  /// transfer error.
+  /// asks the receiver for NAV-PVT. Fails on an invalid config, a PWM error (naming the file; a channel the
+  /// kernel has not created yet fails at once, see SysfsPwm::open) or an SPI transfer error. The barometer
+  /// (`config.baro`, its adapter reached through `open_i2c`) comes up from sense(); a missing one is
+  /// kStatusReducedSensing, never a failure here.
   [[nodiscard]] static Result<std::unique_ptr<Navio2Platform>> create(const Navio2Config& config,
                                                                       const EnuFrame& frame,
-                                                                      std::unique_ptr<SpiTransport> gps_spi);
+                                                                      std::unique_ptr<SpiTransport> gps_spi,
+                                                                      I2cOpener open_i2c = open_linux_i2c);
   /// Writes neutral pulses.
   ~Navio2Platform() override;
 
   std::string_view name() const override { return "navio2"; }
-  /// Polls the GPS, reads the ADC at 1 Hz, and rewrites the current pulses (so a vanished PWM chip is noticed
-  /// while idle too).
+  /// Polls the GPS, reads the ADC at 1 Hz, advances the barometer one step, and rewrites the current pulses
+  /// (so a vanished PWM chip is noticed while idle too).
   void sense(double now_s) override;
   /// Guidance toward `target`; kError (and neutral) with no fresh fix, a lost device or a bad target.
   MoveStatus move_to(const Position& target, double tolerance_m) override;
   void stop() override;
   Pose pose() const override { return pose_; }
   double battery_percent() const override;
-  /// kStatusFailed once lost; kStatusReducedSensing without a fresh fix or a readable battery ADC.
+  /// kStatusFailed once lost; kStatusReducedSensing without a fresh fix, a readable battery ADC, or (when one
+  /// is configured) a current barometer reading.
   uint32_t status() const override;
+  /// With a current barometer reading: baro.pressure_pa, baro.temperature_c and baro.altitude_m (pressure
+  /// altitude above navio2.baro_qnh_pa, ISA); nothing otherwise.
+  std::vector<SensorValue> sensor_values() const override;
   /// The first PWM write or GPS SPI transfer that failed (a removed sysfs file, ENODEV, ESHUTDOWN, EIO, ...);
   /// empty while every output and the GPS work. The ADC is reopened at each read, so it never makes this set.
   std::string lost_reason() const override { return lost_; }
@@ -88,10 +99,12 @@ class Navio2Platform final : public Platform {
   double rudder_pulse_us() const { return rudder_us_; }
   /// The GPS read loop, for counters.
   const UbloxSpi& gps() const { return gps_; }
+  /// The barometer, or null when none is configured; for counters and its problem().
+  const Barometer* barometer() const { return baro_.get(); }
 
  private:
   Navio2Platform(const Navio2Config& config, const EnuFrame& frame, std::unique_ptr<SpiTransport> spi,
-                 std::unique_ptr<SysfsPwm> a, std::unique_ptr<SysfsPwm> b);
+                 std::unique_ptr<SysfsPwm> a, std::unique_ptr<SysfsPwm> b, I2cOpener open_i2c);
   bool fix_fresh() const;
   double esc_pulse_us(double throttle) const;
   void command(double surge_mps, double yaw_rate_rps);
@@ -105,6 +118,7 @@ class Navio2Platform final : public Platform {
   std::unique_ptr<SysfsPwm> out_a_;  // thrust or left
   std::unique_ptr<SysfsPwm> out_b_;  // rudder or right
   BatteryMonitor battery_;
+  std::unique_ptr<Barometer> baro_;  // null: no barometer configured
   GuidedDrive drive_;
   std::optional<BatteryReading> battery_reading_;
   double last_battery_s_ = -1e9;

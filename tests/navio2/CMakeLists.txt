@@ -1,5 +1,6 @@
 flotilla_add_test(navio2_test
   SOURCES
+    barometer_test.cpp
     ms5611_test.cpp
     navio2_platform_test.cpp
     navio2_reopen_test.cpp

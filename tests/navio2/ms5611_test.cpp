@@ -4,46 +4,13 @@
 
 #include <cstdio>
 
+#include "tests/navio2/fake_ms5611.h"
+
 namespace flotilla::hal::navio2 {
 namespace {
 
-// The datasheet's example coefficients, factory word 0x0011 and the matching CRC nibble 3 in word 7.
-constexpr Ms5611Prom kProm = {0x0011, 40127, 36924, 23317, 23282, 33464, 28312, 0x0003};
-
-// A register-level MS5611 on an I2C bus: answers reset, PROM reads, conversions and ADC reads like the chip.
-class FakeMs5611 final : public I2cBus {
- public:
-  Status write_read(uint8_t address, std::span<const uint8_t> write, std::span<uint8_t> read) override {
-    if (address != kMs5611Address || nack) return Status::error("I2C transfer to 0x77: Remote I/O error");
-    if (write.size() != 1) return Status::error("fake expects one command byte");
-    const uint8_t cmd = write[0];
-    commands.push_back(cmd);
-    if (cmd == 0x1E) {
-      pending = 0;
-    } else if (cmd >= 0xA0 && cmd <= 0xAE && read.size() == 2) {
-      const uint16_t w = prom[(cmd - 0xA0) / 2];
-      read[0] = static_cast<uint8_t>(w >> 8);
-      read[1] = static_cast<uint8_t>(w);
-    } else if ((cmd & 0xF0) == 0x40) {
-      pending = d1;
-    } else if ((cmd & 0xF0) == 0x50) {
-      pending = d2;
-    } else if (cmd == 0x00 && read.size() == 3) {
-      read[0] = static_cast<uint8_t>(pending >> 16);  // 0 when no conversion was started, as on the chip
-      read[1] = static_cast<uint8_t>(pending >> 8);
-      read[2] = static_cast<uint8_t>(pending);
-      pending = 0;
-    }
-    return Status{};
-  }
-
-  Ms5611Prom prom = kProm;
-  uint32_t d1 = 9085466;
-  uint32_t d2 = 8569150;
-  uint32_t pending = 0;
-  bool nack = false;
-  std::vector<uint8_t> commands;
-};
+using testing::FakeMs5611;
+using testing::kProm;
 
 // Tests the CRC-4 against the AN520 application note's example PROM (CRC 0xB).
 TEST(Ms5611Crc4, MatchesApplicationNoteExample) {
@@ -64,9 +31,10 @@ TEST(Ms5611Compensate, AppliesSecondOrderWhenCold) {
   EXPECT_DOUBLE_EQ(r.pressure_pa, 95989.0);
 }
 
-// Tests that open resets the chip, reads the 8 PROM words and keeps them.
+// Tests that reset sends the reset command and open then reads the 8 PROM words and keeps them.
 TEST(Ms5611, OpenReadsPromAfterReset) {
   FakeMs5611 chip;
+  ASSERT_TRUE(Ms5611::reset(chip).ok());
   auto baro = Ms5611::open(chip);
   ASSERT_TRUE(baro.ok()) << baro.error();
   EXPECT_EQ((baro.value())->prom(), kProm);
@@ -84,13 +52,16 @@ TEST(Ms5611, OpenRejectsBadCrc) {
   EXPECT_EQ(baro.error(), "MS5611 PROM CRC 7, computed 3");
 }
 
-// Tests that an absent chip (NACK) fails at reset.
-TEST(Ms5611, OpenFailsWithoutChip) {
+// Tests that an absent chip (NACK) fails at reset, and at open naming the PROM word.
+TEST(Ms5611, ResetAndOpenFailWithoutChip) {
   FakeMs5611 chip;
   chip.nack = true;
+  const Status reset = Ms5611::reset(chip);
+  ASSERT_FALSE(reset.ok());
+  EXPECT_EQ(reset.message(), "MS5611 reset: I2C transfer to 0x77: Remote I/O error");
   auto baro = Ms5611::open(chip);
   ASSERT_FALSE(baro.ok());
-  EXPECT_EQ(baro.error().rfind("MS5611 reset: ", 0), 0u);
+  EXPECT_EQ(baro.error(), "MS5611 PROM word 0: I2C transfer to 0x77: Remote I/O error");
 }
 
 // Tests that update() runs temperature then pressure conversions, waiting the OSR time for each.
@@ -120,6 +91,22 @@ TEST(Ms5611, ZeroAdcRestartsCycle) {
   EXPECT_EQ(baro->stats().zero_adc, 1u);
   EXPECT_FALSE(baro->update(wait + 1));  // a new temperature conversion starts
   EXPECT_EQ(chip.commands.back(), 0x58);
+}
+
+// Tests that a failed transfer during the cycle is counted with its message and the cycle restarts.
+TEST(Ms5611, I2cErrorIsCountedAndCycleRestarts) {
+  FakeMs5611 chip;
+  auto baro = std::move(Ms5611::open(chip).value());
+  const uint64_t wait = ms5611_conversion_time_us(Ms5611Osr::k4096);
+  EXPECT_FALSE(baro->update(0));
+  chip.nack = true;
+  EXPECT_FALSE(baro->update(wait));
+  EXPECT_EQ(baro->stats().i2c_errors, 1u);
+  EXPECT_EQ(baro->last_error(), "I2C transfer to 0x77: Remote I/O error");
+  chip.nack = false;
+  chip.commands.clear();
+  EXPECT_FALSE(baro->update(wait + 1));
+  EXPECT_EQ(chip.commands, (std::vector<uint8_t>{0x58}));
 }
 
 }  // namespace

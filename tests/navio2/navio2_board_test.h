@@ -1,5 +1,5 @@
 // Navio2BoardTest: the fixture the Navio2 board suites share, a sysfs-shaped temporary tree and a config
-// pointing at it: pwmchip0 with channels 0 and 1 exported, and an RCIO ADC tree beside it.
+// pointing at it: pwmchip0 with channels 0 and 1 exported, and an RCIO ADC tree beside it. No barometer.
 #pragma once
 
 #include <string>
@@ -19,6 +19,7 @@ class Navio2BoardTest : public flotilla::testing::BoardTest<47.6123456, -122.345
     t.write("adc/ch3", "0\n");
     config.pwm_root = t.root() / "pwmchip0";
     config.adc_root = t.root() / "adc";
+    config.baro.i2c_device.clear();  // no barometer unless a test gives one (tests/navio2/fake_ms5611.h)
   }
 
   /// A pwmchip0 with channels 0 and 1 as the kernel leaves them after export: disabled, zero period and duty.
