@@ -190,10 +190,17 @@ constexpr std::array kKeys = {
               "pack voltage reported as 100 % battery"},
     ConfigKey{"platypus.arm_on_connect", T::kBool, "false", 0, 0, "", false, "",
               "send the ESC arm command each time the port opens (motors spin briefly)"},
+    ConfigKey{"navio2.gps", T::kEnum, "spi", 0, 0, "", false, "spi|uart",
+              "port of the u-blox GPS: spi (the Navio2's own, navio2.spi_gps) or uart (navio2.gps_uart)"},
     ConfigKey{"navio2.spi_gps", T::kString, "/dev/spidev0.0", 0, 0, "", false, "",
-              "spidev node of the u-blox GPS"},
+              "spidev node of the u-blox GPS (navio2.gps=spi)"},
     ConfigKey{"navio2.spi_speed_hz", T::kInt, "5000000", 1, 50000000, "Hz", false, "",
               "SPI clock for the GPS"},
+    ConfigKey{"navio2.gps_uart", T::kString, "/dev/ttyAMA0", 0, 0, "", false, "",
+              "serial device of the u-blox GPS (navio2.gps=uart; missing = status failed, reopened every "
+              "navio2.reopen_s)"},
+    ConfigKey{"navio2.gps_baud", T::kEnum, "115200", 0, 0, "", false, "9600|19200|38400|57600|115200|230400",
+              "baud rate of navio2.gps_uart (8N1 raw); the receiver must already use it (UBX output on)"},
     ConfigKey{"navio2.pwm_root", T::kString, "/sys/class/pwm/pwmchip0", 0, 0, "", false, "",
               "PWM chip directory of the RCIO outputs"},
     ConfigKey{"navio2.pwm_period_ns", T::kInt, "20000000", 1000000, 100000000, "ns", false, "",
@@ -234,7 +241,7 @@ constexpr std::array kKeys = {
               "stale-position failsafe: a NAV-PVT older than this is lost (neutral pulses, move_to fails)"},
     ConfigKey{
         "navio2.reopen_s", T::kDouble, "2", 0.05, 600, "s", false, "",
-        "wait between attempts to open the GPS spidev and the PWM outputs, missing at start or lost later"},
+        "wait between attempts to open the GPS port and the PWM outputs, missing at start or lost later"},
     ConfigKey{
         "navio2.baro_i2c", T::kString, "/dev/i2c-1", 0, 0, "", false, "",
         "I2C adapter of the MS5611 barometer; empty = none (missing or failing = status reduced sensing, "

@@ -8,8 +8,11 @@
 #include "hal/geodesy.h"
 #include "hal/navio2/navio2_platform.h"
 #include "hal/navio2/spi_device.h"
+#include "hal/navio2/ublox_serial.h"
+#include "hal/navio2/ublox_spi.h"
 #include "hal/null_platform.h"
 #include "hal/platypus/platypus_platform.h"
+#include "hal/platypus/serial_port.h"
 #include "sim_hal/sim_config.h"
 #include "sim_hal/sim_platform.h"
 
@@ -87,15 +90,27 @@ Status make_navio2(const Config& c, const hal::EnuFrame& frame, PlatformPtr& out
   n.baro.qnh_pa = c.real("navio2.baro_qnh_pa");
   if (Status s = hal::navio2::validate_navio2_config(n); !s.ok())
     return Status::error("hal=navio2: " + s.message());
+  const bool gps_uart = c.text("navio2.gps") == "uart";  // spi|uart (validated)
   const std::string spi_path = c.text("navio2.spi_gps");
   const auto spi_hz = static_cast<uint32_t>(c.integer("navio2.spi_speed_hz"));
-  // Devices (spidev, PWM sysfs) open on the loop's first sense(), are retried until they do, and the backend
-  // is rebuilt the same way if one is lost later. The barometer's I2C adapter is opened (and retried) by the
-  // backend itself: a missing one is reduced sensing, not a failed build.
-  auto build = [n, frame, spi_path, spi_hz](double /*now_s*/) -> BuildResult {
-    auto spi = hal::navio2::SpiDevice::open(spi_path, spi_hz);
-    if (!spi.ok()) return BuildResult::failure(spi.error());
-    auto platform = hal::navio2::Navio2Platform::create(n, frame, std::move(spi).value());
+  const std::string uart_path = c.text("navio2.gps_uart");
+  const int uart_baud = static_cast<int>(c.integer("navio2.gps_baud"));  // one of SerialPort's (validated)
+  // Devices (GPS spidev or UART, PWM sysfs) open on the loop's first sense(), are retried until they do, and
+  // the backend is rebuilt the same way if one is lost later. The barometer's I2C adapter is opened (and
+  // retried) by the backend itself: a missing one is reduced sensing, not a failed build.
+  auto build = [n, frame, gps_uart, spi_path, spi_hz, uart_path, uart_baud](double /*now_s*/) -> BuildResult {
+    std::unique_ptr<hal::navio2::UbloxReceiver> gps;
+    if (gps_uart) {
+      auto port = hal::platypus::SerialPort::open(uart_path, uart_baud);
+      if (!port.ok()) return BuildResult::failure(port.error());
+      gps = std::make_unique<hal::navio2::UbloxSerial>(std::move(port).value());
+    } else {
+      auto spi = hal::navio2::SpiDevice::open(spi_path, spi_hz);
+      if (!spi.ok()) return BuildResult::failure(spi.error());
+      gps = std::make_unique<hal::navio2::UbloxSpi>(
+          std::unique_ptr<hal::navio2::SpiTransport>(std::move(spi).value()));
+    }
+    auto platform = hal::navio2::Navio2Platform::create(n, frame, std::move(gps));
     if (!platform.ok()) return BuildResult::failure(platform.error());
     return PlatformPtr(std::move(platform).value());
   };

@@ -57,33 +57,40 @@ Result<std::unique_ptr<Navio2Platform>> Navio2Platform::create(const Navio2Confi
                                                                const EnuFrame& frame,
                                                                std::unique_ptr<SpiTransport> gps_spi,
                                                                I2cOpener open_i2c) {
+  if (!gps_spi) return Result<std::unique_ptr<Navio2Platform>>::failure("navio2.spi_gps transport missing");
+  return create(config, frame, std::make_unique<UbloxSpi>(std::move(gps_spi)), std::move(open_i2c));
+}
+
+Result<std::unique_ptr<Navio2Platform>> Navio2Platform::create(const Navio2Config& config,
+                                                               const EnuFrame& frame,
+                                                               std::unique_ptr<UbloxReceiver> gps,
+                                                               I2cOpener open_i2c) {
   using R = Result<std::unique_ptr<Navio2Platform>>;
   if (Status s = validate_navio2_config(config); !s.ok()) return R::failure(s.message());
-  if (!gps_spi) return R::failure("navio2.spi_gps transport missing");
+  if (!gps) return R::failure("navio2.gps receiver missing");
   auto a = SysfsPwm::open(config.pwm_root, config.thrust_channel, config.pwm_period_ns);
   if (!a.ok()) return R::failure(a.error());
   auto b = SysfsPwm::open(config.pwm_root, config.rudder_channel, config.pwm_period_ns);
   if (!b.ok()) return R::failure(b.error());
   auto p = std::unique_ptr<Navio2Platform>(new Navio2Platform(
-      config, frame, std::move(gps_spi), std::move(a).value(), std::move(b).value(), std::move(open_i2c)));
+      config, frame, std::move(gps), std::move(a).value(), std::move(b).value(), std::move(open_i2c)));
   p->command(0.0, 0.0);  // neutral pulses before the outputs turn on
   p->write_pulses();
   if (!p->lost_.empty()) return R::failure(p->lost_);
   if (Status s = p->out_a_->set_enabled(true); !s.ok()) return R::failure(s.message());
   if (Status s = p->out_b_->set_enabled(true); !s.ok()) return R::failure(s.message());
-  // A receiver that is absent or unconfigured answers 0xFF (no fix, kStatusReducedSensing); a failed transfer
-  // means the spidev itself is broken.
-  if (Status s = p->gps_.enable_nav_pvt(); !s.ok()) return R::failure(s.message());
+  // A receiver that is absent or unconfigured is silent (SPI: 0xFF; no fix, kStatusReducedSensing); a failed
+  // transfer or write means the port itself is broken.
+  if (Status s = p->gps_->enable_nav_pvt(); !s.ok()) return R::failure(s.message());
   return p;
 }
 
 Navio2Platform::Navio2Platform(const Navio2Config& config, const EnuFrame& frame,
-                               std::unique_ptr<SpiTransport> spi, std::unique_ptr<SysfsPwm> a,
+                               std::unique_ptr<UbloxReceiver> gps, std::unique_ptr<SysfsPwm> a,
                                std::unique_ptr<SysfsPwm> b, I2cOpener open_i2c)
     : config_(config),
       frame_(frame),
-      spi_(std::move(spi)),
-      gps_(*spi_),
+      gps_(std::move(gps)),
       out_a_(std::move(a)),
       out_b_(std::move(b)),
       battery_(RcioAdc(config.adc_root), config.battery),
@@ -102,11 +109,11 @@ void Navio2Platform::lose(const std::string& why) {
 
 void Navio2Platform::sense(double now_s) {
   now_s_ = now_s;
-  const uint64_t spi_failures = gps_.stats().transfer_failures;
-  const bool got_fix = gps_.poll();
-  if (gps_.stats().transfer_failures != spi_failures) lose(gps_.last_error());
-  if (got_fix && gps_.latest()->usable()) {
-    const NavPvt& n = *gps_.latest();
+  const uint64_t port_failures = gps_->port_failures();
+  const bool got_fix = gps_->poll();
+  if (gps_->port_failures() != port_failures) lose(gps_->last_error());
+  if (got_fix && gps_->latest()->usable()) {
+    const NavPvt& n = *gps_->latest();
     Position p = frame_.to_local(GeoPoint{n.latitude_deg, n.longitude_deg, frame_.origin().alt_m});
     p.z() = 0.0;
     pose_.position = p;

@@ -1,9 +1,10 @@
 // Navio2Platform: hal::Platform for a boat driven by a Raspberry Pi 3 + Navio2: position and velocity from
-// the u-blox NAV-PVT over SPI, thrusters/rudder on RCIO PWM outputs, battery from the RCIO ADC power module,
-// pressure, temperature and pressure altitude from the MS5611 barometer on I2C (sensor_values()).
-// Heading comes from the GPS velocity direction (the MPU9250 is not used yet), so it only updates while
-// moving. A PWM write or SPI transfer that fails makes the platform lost (lost_reason(), kStatusFailed):
-// hal::ReopeningPlatform then rebuilds it, which re-exports the channels and writes neutral before enabling.
+// the u-blox NAV-PVT over SPI or a UART, thrusters/rudder on RCIO PWM outputs, battery from the RCIO ADC
+// power module, pressure, temperature and pressure altitude from the MS5611 barometer on I2C
+// (sensor_values()). Heading comes from the GPS velocity direction (the MPU9250 is not used yet), so it only
+// updates while moving. A PWM write or GPS SPI transfer or UART read that fails makes the platform lost
+// (lost_reason(), kStatusFailed): hal::ReopeningPlatform then rebuilds it, which re-exports the channels and
+// writes neutral before enabling.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,7 @@
 #include "hal/navio2/rcio_adc.h"
 #include "hal/navio2/spi_device.h"
 #include "hal/navio2/sysfs_pwm.h"
+#include "hal/navio2/ublox_receiver.h"
 #include "hal/navio2/ublox_spi.h"
 #include "hal/platform.h"
 #include "hal/result.h"
@@ -60,14 +62,20 @@ struct Navio2Config {
 /// Checks the ranges of `config`; the message names the key, the value and the limit.
 Status validate_navio2_config(const Navio2Config& config);
 
-/// A Navio2 boat. Loop-thread only; SPI polls are bounded (UbloxSpi::kMaxChunksPerPoll).
+/// A Navio2 boat. Loop-thread only; GPS polls are bounded (UbloxSpi::kMaxChunksPerPoll,
+/// UbloxSerial::kMaxReadsPerPoll) and never wait.
 class Navio2Platform final : public Platform {
  public:
-  /// Opens the PWM channels (exported if needed, neutral pulse written, then enabled), takes `gps_spi` and
-  /// asks the receiver for NAV-PVT. Fails on an invalid config, a PWM error (naming the file; a channel the
-  /// kernel has not created yet fails at once, see SysfsPwm::open) or an SPI transfer error. The barometer
-  /// (`config.baro`, its adapter reached through `open_i2c`) comes up from sense(); a missing one is
-  /// kStatusReducedSensing, never a failure here.
+  /// Opens the PWM channels (exported if needed, neutral pulse written, then enabled), takes the receiver
+  /// `gps` (UbloxSpi or UbloxSerial, navio2.gps) and asks it for NAV-PVT. Fails on an invalid config, a PWM
+  /// error (naming the file; a channel the kernel has not created yet fails at once, see SysfsPwm::open) or
+  /// a GPS port error. The barometer (`config.baro`, its adapter reached through `open_i2c`) comes up from
+  /// sense(); a missing one is kStatusReducedSensing, never a failure here.
+  [[nodiscard]] static Result<std::unique_ptr<Navio2Platform>> create(const Navio2Config& config,
+                                                                      const EnuFrame& frame,
+                                                                      std::unique_ptr<UbloxReceiver> gps,
+                                                                      I2cOpener open_i2c = open_linux_i2c);
+  /// The same with the Navio2's own receiver on SPI: `gps_spi` wrapped in a UbloxSpi.
   [[nodiscard]] static Result<std::unique_ptr<Navio2Platform>> create(const Navio2Config& config,
                                                                       const EnuFrame& frame,
                                                                       std::unique_ptr<SpiTransport> gps_spi,
@@ -90,20 +98,21 @@ class Navio2Platform final : public Platform {
   /// With a current barometer reading: baro.pressure_pa, baro.temperature_c and baro.altitude_m (pressure
   /// altitude above navio2.baro_qnh_pa, ISA); nothing otherwise.
   std::vector<SensorValue> sensor_values() const override;
-  /// The first PWM write or GPS SPI transfer that failed (a removed sysfs file, ENODEV, ESHUTDOWN, EIO, ...);
-  /// empty while every output and the GPS work. The ADC is reopened at each read, so it never makes this set.
+  /// The first PWM write or GPS port transfer (SPI) or read (UART) that failed (a removed sysfs file, ENODEV,
+  /// ESHUTDOWN, EIO, ...); empty while every output and the GPS work. The ADC is reopened at each read, so it
+  /// never makes this set.
   std::string lost_reason() const override { return lost_; }
 
   /// Pulses written last, microseconds (thrust/left, rudder/right).
   double thrust_pulse_us() const { return thrust_us_; }
   double rudder_pulse_us() const { return rudder_us_; }
   /// The GPS read loop, for counters.
-  const UbloxSpi& gps() const { return gps_; }
+  const UbloxReceiver& gps() const { return *gps_; }
   /// The barometer, or null when none is configured; for counters and its problem().
   const Barometer* barometer() const { return baro_.get(); }
 
  private:
-  Navio2Platform(const Navio2Config& config, const EnuFrame& frame, std::unique_ptr<SpiTransport> spi,
+  Navio2Platform(const Navio2Config& config, const EnuFrame& frame, std::unique_ptr<UbloxReceiver> gps,
                  std::unique_ptr<SysfsPwm> a, std::unique_ptr<SysfsPwm> b, I2cOpener open_i2c);
   bool fix_fresh() const;
   double esc_pulse_us(double throttle) const;
@@ -113,8 +122,7 @@ class Navio2Platform final : public Platform {
 
   Navio2Config config_;
   EnuFrame frame_;
-  std::unique_ptr<SpiTransport> spi_;
-  UbloxSpi gps_;
+  std::unique_ptr<UbloxReceiver> gps_;
   std::unique_ptr<SysfsPwm> out_a_;  // thrust or left
   std::unique_ptr<SysfsPwm> out_b_;  // rudder or right
   BatteryMonitor battery_;

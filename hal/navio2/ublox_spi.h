@@ -9,7 +9,10 @@
 #include <span>
 #include <string>
 
+#include <memory>
+
 #include "hal/navio2/spi_device.h"
+#include "hal/navio2/ublox_receiver.h"
 #include "hal/navio2/ubx.h"
 
 namespace flotilla::hal::navio2 {
@@ -23,7 +26,7 @@ struct UbloxSpiStats {
 };
 
 /// Read loop for a u-blox receiver on SPI.
-class UbloxSpi {
+class UbloxSpi final : public UbloxReceiver {
  public:
   /// Bytes per SPI transfer.
   static constexpr size_t kChunkBytes = 64;
@@ -32,28 +35,33 @@ class UbloxSpi {
 
   /// Uses `spi` (which must outlive this object).
   explicit UbloxSpi(SpiTransport& spi) : spi_(spi) {}
+  /// Owns `spi` (not null).
+  explicit UbloxSpi(std::unique_ptr<SpiTransport> spi) : owned_(std::move(spi)), spi_(*owned_) {}
 
   /// Asks the receiver to output NAV-PVT on every solution (CFG-MSG on the SPI port).
-  Status enable_nav_pvt();
+  Status enable_nav_pvt() override;
 
   /// Reads until the receiver idles (a chunk of all 0xFF) or kMaxChunksPerPoll chunks; returns true if a new
   /// NAV-PVT arrived. Transfer failures are counted and end the poll.
-  bool poll();
+  bool poll() override;
 
   /// Writes a serialised UBX frame, parsing the bytes that come back.
   Status send(std::span<const uint8_t> frame);
 
   /// The latest NAV-PVT solution.
-  const std::optional<NavPvt>& latest() const { return latest_; }
+  const std::optional<NavPvt>& latest() const override { return latest_; }
+  /// Failed transfers (stats().transfer_failures).
+  uint64_t port_failures() const override { return stats_.transfer_failures; }
   /// Read loop counters.
   const UbloxSpiStats& stats() const { return stats_; }
   /// Framing counters.
   const UbxParserStats& parser_stats() const { return parser_.stats(); }
   /// The message of the last failed transfer; empty if none failed.
-  const std::string& last_error() const { return last_error_; }
+  const std::string& last_error() const override { return last_error_; }
 
  private:
   bool drain_frames();
+  std::unique_ptr<SpiTransport> owned_;  // null when the caller owns the transport
   SpiTransport& spi_;
   UbxParser parser_;
   std::optional<NavPvt> latest_;
