@@ -19,7 +19,6 @@
 #include "daemon/platform_factory.h"
 #include "daemon/startup_check.h"
 #include "flotilla/version.h"
-#include "hal/reopening_platform.h"
 #include "kb/snapshot.h"
 
 namespace flotilla::daemon {
@@ -228,14 +227,13 @@ Status Daemon::switch_algorithm_request(const std::string& name,
 
 namespace {
 
-// A backend's extra sensor values (hal=navio2's barometer, ...) as agent.{id}.<name>. hal::ReopeningPlatform
-// (hal=navio2|dronecan) does not forward them, so they are read from the backend it holds, if any.
-void publish_sensor_values(const hal::Platform& platform, const std::string& prefix, kb::KnowledgeBase& kb) {
-  const hal::Platform* source = &platform;
-  if (const auto* reopening = dynamic_cast<const hal::ReopeningPlatform*>(source))
-    source = reopening->backend();
-  if (source == nullptr) return;
-  for (const hal::SensorValue& v : source->sensor_values()) {
+// A backend's extra sensor values (hal=navio2's barometer, ...) as agent.{id}.<name>.
+void publish_sensor_values(const hal::Platform& platform, const std::string& agent_id,
+                           kb::KnowledgeBase& kb) {
+  const std::vector<hal::SensorValue> values = platform.sensor_values();
+  if (values.empty()) return;  // most backends (and every SIL tick): no key to build
+  const std::string prefix = "agent." + agent_id + ".";
+  for (const hal::SensorValue& v : values) {
     if (Status s = kb.set(prefix + std::string(v.name), kb::Value(v.value)); !s.ok()) log_warn(s.message());
   }
 }
@@ -253,7 +251,7 @@ void Daemon::publish_platform_state() {
     kb_->set(status_, static_cast<int64_t>(platform_->status()));
   }
   kb_->set(time_, timer_.now_s());
-  publish_sensor_values(*platform_, "agent." + agent_id_ + ".", *kb_);
+  publish_sensor_values(*platform_, agent_id_, *kb_);
   // A simulated vehicle's truth is kept for the monitor's own channel (send_knowledge()), not the KB.
   const std::optional<hal::Pose> truth = platform_->true_pose();
   if (truth) {

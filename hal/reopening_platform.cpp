@@ -94,4 +94,8 @@ std::optional<Pose> ReopeningPlatform::true_pose() const {
   return backend_ ? backend_->true_pose() : std::nullopt;
 }
 
+std::vector<SensorValue> ReopeningPlatform::sensor_values() const {
+  return backend_ ? backend_->sensor_values() : std::vector<SensorValue>{};
+}
+
 }  // namespace flotilla::hal

@@ -52,6 +52,8 @@ class ReopeningPlatform final : public Platform {
   /// The backend's status; kStatusFailed without one.
   uint32_t status() const override;
   std::optional<Pose> true_pose() const override;
+  /// The backend's sensor values; none without one.
+  std::vector<SensorValue> sensor_values() const override;
 
   /// True while a backend is built.
   bool built() const { return backend_ != nullptr; }

@@ -35,6 +35,7 @@ class FakeBackend final : public Platform {
   double battery_percent() const override { return 80.0; }
   uint32_t status() const override { return d_.lost.empty() ? kStatusOk : kStatusFailed; }
   std::string lost_reason() const override { return d_.lost; }
+  std::vector<SensorValue> sensor_values() const override { return {{"baro.altitude_m", 12.5}}; }
 
  private:
   FakeDevice& d_;
@@ -154,6 +155,22 @@ TEST_F(ReopeningPlatformTest, SameLossAfterRecoveryIsLoggedAgain) {
   int lost_lines = 0;
   for (const auto& l : lines) lost_lines += l.find("device lost") != std::string::npos;
   EXPECT_EQ(lost_lines, 2);
+}
+
+// Tests that the backend's extra sensor values pass through (the daemon publishes what the wrapper gives),
+// and that there are none while no backend is built.
+TEST_F(ReopeningPlatformTest, ForwardsSensorValuesOfTheBuiltBackend) {
+  dev.present = false;
+  ReopeningPlatform p = make();
+  p.sense(0.0);
+  EXPECT_TRUE(p.sensor_values().empty());
+  dev.present = true;
+  p.sense(2.5);
+  ASSERT_TRUE(p.built());
+  const std::vector<SensorValue> values = p.sensor_values();
+  ASSERT_EQ(values.size(), 1u);
+  EXPECT_EQ(values[0].name, "baro.altitude_m");
+  EXPECT_DOUBLE_EQ(values[0].value, 12.5);
 }
 
 }  // namespace
