@@ -32,16 +32,7 @@ bool UbloxSerial::poll() {
     if (n.value() == 0) break;
     stats_.bytes += n.value();
     parser_.feed({reinterpret_cast<const uint8_t*>(buf.data()), n.value()});
-    while (auto frame = parser_.next_frame()) {
-      auto pvt = decode_nav_pvt(*frame);
-      if (pvt.ok()) {
-        latest_ = pvt.value();
-        ++stats_.nav_pvt;
-        got = true;
-      } else {
-        ++stats_.other_messages;
-      }
-    }
+    got = take_nav_pvt(parser_, latest_, stats_.nav_pvt, stats_.other_messages) || got;
     if (n.value() < buf.size()) break;  // drained what was waiting
   }
   return got;

@@ -11,18 +11,7 @@ Status UbloxSpi::enable_nav_pvt() {
 }
 
 bool UbloxSpi::drain_frames() {
-  bool got = false;
-  while (auto frame = parser_.next_frame()) {
-    auto pvt = decode_nav_pvt(*frame);
-    if (pvt.ok()) {
-      latest_ = pvt.value();
-      ++stats_.nav_pvt;
-      got = true;
-    } else {
-      ++stats_.other_messages;
-    }
-  }
-  return got;
+  return take_nav_pvt(parser_, latest_, stats_.nav_pvt, stats_.other_messages);
 }
 
 bool UbloxSpi::poll() {

@@ -154,4 +154,20 @@ Result<NavPvt> decode_nav_pvt(const UbxFrame& frame) {
   return R(n);
 }
 
+bool take_nav_pvt(UbxParser& parser, std::optional<NavPvt>& latest, uint64_t& nav_pvt,
+                  uint64_t& other_messages) {
+  bool got = false;
+  while (auto frame = parser.next_frame()) {
+    auto pvt = decode_nav_pvt(*frame);
+    if (pvt.ok()) {
+      latest = pvt.value();
+      ++nav_pvt;
+      got = true;
+    } else {
+      ++other_messages;
+    }
+  }
+  return got;
+}
+
 }  // namespace flotilla::hal::navio2

@@ -116,4 +116,9 @@ struct NavPvt {
 /// the globe (|lat| > 90 or |lon| > 180 degrees: a corrupt frame whose checksum happened to pass).
 Result<NavPvt> decode_nav_pvt(const UbxFrame& frame);
 
+/// Takes every complete frame waiting in `parser` (SPI or UART receiver alike): the last NAV-PVT becomes
+/// `latest`, and `nav_pvt` / `other_messages` count the frames. True if a NAV-PVT was decoded.
+bool take_nav_pvt(UbxParser& parser, std::optional<NavPvt>& latest, uint64_t& nav_pvt,
+                  uint64_t& other_messages);
+
 }  // namespace flotilla::hal::navio2
