@@ -25,11 +25,23 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+/// Records a 60 s SIL Paparazzi mission into `dir`/m; false (with the output as a test failure) if it fails.
+bool record_mission(const std::string& dir) {
+  int code = 0;
+  const std::string out =
+      run_shell(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
+                    "/scenarios/paparazzi-line.conf --set mission.duration_s=60 --out " + dir + "/m",
+                &code);
+  EXPECT_EQ(code, 0) << out;
+  return code == 0;
+}
+
 /// What one render + analyze of the recording gave.
 struct VideoCheck {
   size_t frames = 0;
   size_t compared = 0;        ///< tracked positions compared with the truth
   size_t swapped_frames = 0;  ///< frames with an identity nearer another boat than its own
+  double px_per_m = 0.0;      ///< the analyzer's scale
 };
 
 /// Renders the recording in `dir`/m with `render_options`, analyzes the video with labels from the first
@@ -74,6 +86,7 @@ VideoCheck check_video(const std::string& dir, const std::string& render_options
   const std::vector<std::string> row = split(line);
   EXPECT_GE(row.size(), 6u) << line;
   if (row.size() < 6) return result;
+  result.px_per_m = std::stod(row[2]);
   for (size_t r = 0; r < 3; ++r) {
     const double analyzed = std::stod(row[row.size() - 3 + r]);
     EXPECT_NEAR(analyzed, covered[r] / static_cast<double>(result.frames), 0.01)
@@ -126,12 +139,7 @@ VideoCheck check_video(const std::string& dir, const std::string& render_options
 // each other, so their swap count is printed, not asserted.)
 TEST(RecordedMissionVideo, CoverageMatchesTruthAndMarkersKeepIdentities) {
   const std::string dir = make_temp_dir("sil-video");
-  int code = 0;
-  const std::string out =
-      run_shell(std::string(FLOTILLA_PATH) + " sil " + FLOTILLA_SOURCE_DIR +
-                    "/scenarios/paparazzi-line.conf --set mission.duration_s=60 --out " + dir + "/m",
-                &code);
-  ASSERT_EQ(code, 0) << out;
+  ASSERT_TRUE(record_mission(dir));
   {
     SCOPED_TRACE("plain hulls, clean");
     const VideoCheck plain = check_video(dir, "--noise none", "");
@@ -146,6 +154,24 @@ TEST(RecordedMissionVideo, CoverageMatchesTruthAndMarkersKeepIdentities) {
     if (noise == "--noise none") {
       EXPECT_EQ(marked.swapped_frames, 0u) << "identity swaps on the clean video";
     }
+  }
+}
+
+// Tests footage unlike the first renders: plain hulls lighter than the water (white), darker, and of another
+// hue (orange, about as bright as the water), each with glint, sensor noise and camera drift, and light hulls
+// on dark water with shadows, vignetting and strong JPEG compression. Every analysis gives the coverage per
+// radius within 1 percentage point of the truth and the scale within 3 % of the render's 20 px/m.
+TEST(RecordedMissionVideo, EveryKindOfHullMatchesTruth) {
+  const std::string dir = make_temp_dir("sil-video-hulls");
+  ASSERT_TRUE(record_mission(dir));
+  for (const std::string look :
+       {"--hull light", "--hull dark", "--hull orange",
+        "--hull light --water 1e3a46 --shadows on --vignette 0.5 --jpeg-quality 25"}) {
+    SCOPED_TRACE(look);
+    const VideoCheck c = check_video(dir, "--noise full --drift-px 4 " + look, "");
+    EXPECT_NEAR(c.px_per_m / 20.0, 1.0, 0.03) << "px_per_m " << c.px_per_m;
+    std::printf("%s: px_per_m %.3f, %zu of %zu frames with an identity nearer another boat than its own\n",
+                look.c_str(), c.px_per_m, c.swapped_frames, c.frames);
   }
 }
 

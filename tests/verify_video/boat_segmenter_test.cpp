@@ -96,22 +96,52 @@ TEST(BoatSegmenterTest, RejectsOversizedDarkRegion) {
   EXPECT_NEAR(blobs[0].centroid_px.x, 60.0, 1.0);
 }
 
-// Tests that open water yields no blobs and no threshold.
+// Tests that a hull lighter than the water is found once learned from its label, at its size, while the
+// dark default would not see it; its wake-like foam streak and a shadow beside it stay out of the blob.
+TEST(BoatSegmenterTest, LearnsALightHull) {
+  cv::Mat frame = water_frame();
+  const HullPaint light = HullPaint::of(cv::Scalar(232, 236, 238));
+  draw_shadow(frame, {150.0, 110.0}, 0.3, kLengthPx, kBeamPx, {3.3, 3.3}, 0.25);
+  cv::line(frame, cv::Point(130, 104), cv::Point(100, 95), cv::Scalar(190, 175, 150), 5, cv::LINE_AA);
+  draw_hull(frame, {150.0, 110.0}, 0.3, kLengthPx, kBeamPx, std::nullopt, light);
+  BoatSegmenter seg;
+  EXPECT_TRUE(seg.segment(frame).empty());  // not darker than the water
+  ASSERT_TRUE(seg.learn(frame, {{150.0, 110.0}}));
+  const auto blobs = seg.segment(frame);
+  ASSERT_EQ(blobs.size(), 1u);
+  EXPECT_NEAR(blobs[0].centroid_px.x, 150.0, 0.6);
+  EXPECT_NEAR(blobs[0].centroid_px.y, 110.0, 0.6);
+  EXPECT_NEAR(blobs[0].long_axis_px, kLengthPx, 1.5);
+}
+
+// Tests that a coloured hull (orange, about as bright as the water) is learned and found at its size, and
+// that a white glint beside it is not taken for it.
+TEST(BoatSegmenterTest, LearnsAColouredHull) {
+  cv::Mat frame = water_frame();
+  draw_hull(frame, {90.0, 140.0}, 2.0, kLengthPx, kBeamPx, std::nullopt,
+            HullPaint::of(cv::Scalar(40, 90, 220)));
+  cv::ellipse(frame, cv::Point(230, 60), cv::Size(11, 5), 30.0, 0, 360, cv::Scalar(250, 250, 255), cv::FILLED,
+              cv::LINE_AA);
+  BoatSegmenter seg;
+  ASSERT_TRUE(seg.learn(frame, {{90.0, 140.0}}));
+  const auto blobs = seg.segment(frame);
+  ASSERT_EQ(blobs.size(), 1u);
+  EXPECT_NEAR(blobs[0].centroid_px.x, 90.0, 0.6);
+  EXPECT_NEAR(blobs[0].centroid_px.y, 140.0, 0.6);
+  EXPECT_NEAR(blobs[0].long_axis_px, kLengthPx, 1.5);
+}
+
+// Tests that learning fails, keeping the default, where nothing differs from the water near the points.
+TEST(BoatSegmenterTest, LearningOnOpenWaterFails) {
+  BoatSegmenter seg;
+  EXPECT_FALSE(seg.learn(water_frame(), {{100.0, 100.0}}));
+  EXPECT_EQ(seg.appearance().colours.size(), HullAppearance::dark_default().colours.size());
+}
+
+// Tests that open water yields no blobs.
 TEST(BoatSegmenterTest, OpenWaterHasNoBlobs) {
   BoatSegmenter seg;
   EXPECT_TRUE(seg.segment(water_frame()).empty());
-  EXPECT_EQ(seg.last_level(), -1);
-}
-
-// Tests that Otsu's level falls between two histogram modes.
-TEST(BoatSegmenterTest, OtsuSplitsTwoModes) {
-  std::vector<double> hist(256, 0.0);
-  for (int v = 35; v <= 45; ++v) hist[static_cast<size_t>(v)] = 10;
-  for (int v = 150; v <= 170; ++v) hist[static_cast<size_t>(v)] = 30;
-  const int level = otsu_level(hist);
-  EXPECT_GT(level, 45);
-  EXPECT_LE(level, 150);
-  EXPECT_EQ(otsu_level(std::vector<double>(256, 0.0)), -1);
 }
 
 }  // namespace

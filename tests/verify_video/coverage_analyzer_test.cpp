@@ -5,10 +5,12 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
 
 #include "tests/verify_video/crossing_scenario.h"
 #include "verify/video/renderer.h"
 #include "verify/video/truth_file.h"
+#include "verify/video/water_texture.h"
 
 namespace flotilla::video {
 namespace {
@@ -23,11 +25,13 @@ class CoverageAnalyzerTest : public ::testing::Test {
   }
 
   /// Renders the crossing scenario with `options`, reads its truth, and seeds labels from the first frame.
-  void render(RenderOptions options, const std::string& name) {
+  /// "cross" starts half a frame's travel on, so that no frame is at exact tangency: there the smallest error
+  /// would flip the frame, and the fixture's 161 frames make each frame 0.6 percentage points.
+  void render(RenderOptions options, const std::string& name, double phase_m = 0.05) {
     options.truth_radii_m = kRadii;
     video = dir + "/" + name;
     RenderSummary summary;
-    ASSERT_TRUE(render_video(testing::crossing_recording(), options, video, summary).ok());
+    ASSERT_TRUE(render_video(testing::crossing_recording(16.0, 0.1, phase_m), options, video, summary).ok());
     ASSERT_TRUE(read_truth(summary.truth_path, truth).ok());
     labels.clear();
     label_agent.clear();
@@ -64,10 +68,11 @@ class CoverageAnalyzerTest : public ::testing::Test {
     return swaps;
   }
 
-  void expect_coverage_matches_truth(const CoverageAnalysis& a) const {
+  void expect_coverage_matches_truth(const CoverageAnalysis& a, double tolerance = 0.01) const {
     ASSERT_EQ(a.frames.size(), truth.frames.size());
     for (size_t r = 0; r < kRadii.size(); ++r) {
-      EXPECT_NEAR(a.coverage(r), truth.coverage(r), 0.01) << "radius " << kRadii[r];
+      EXPECT_NEAR(a.coverage(r), truth.coverage(r), tolerance)
+          << "radius " << kRadii[r] << " px_per_m " << a.px_per_m;
     }
   }
 
@@ -124,6 +129,103 @@ TEST_F(CoverageAnalyzerTest, FullNoiseBlurMatchTruth) {
   CoverageAnalysis a;
   ASSERT_TRUE(analyze_video(video, options(), a).ok());
   expect_coverage_matches_truth(a);
+}
+
+/// One kind of footage: hull colour, water colour and camera defects.
+struct Footage {
+  const char* name;
+  cv::Scalar hull_bgr;
+  cv::Scalar water_bgr = WaterTexture::default_bgr();
+  bool shadows = false;
+  double vignette = 0.0;
+  int jpeg_quality = 0;
+};
+
+class FootageTest : public CoverageAnalyzerTest, public ::testing::WithParamInterface<Footage> {};
+
+// Tests that hulls lighter, darker or of another hue than the water, under glint, sensor noise and drift,
+// and with other water colours, shadows, vignetting or strong JPEG compression, give a scale within 3 % of
+// the known one and coverage within one frame of the truth at each of a radius's two boundaries (2 of 161
+// frames). This fixture spends much of its time near boundaries: a 1 % scale error moves the 5 m boundary by
+// 1 px, half a frame's travel, so 1 point (1.6 frames) would demand under 1 %; the recorded-mission test
+// (tests/verify_sil) holds the same kinds of hull to 1 point.
+TEST_P(FootageTest, CoverageAndScaleMatchTruth) {
+  const Footage& f = GetParam();
+  RenderOptions r;
+  r.noise = NoiseLevel::kFull;
+  r.drift_px = 4.0;
+  r.seed = 17;
+  r.hull = HullPaint::of(f.hull_bgr);
+  r.water_bgr = f.water_bgr;
+  r.shadows = f.shadows;
+  r.vignette = f.vignette;
+  r.jpeg_quality = f.jpeg_quality;
+  render(r, std::string(f.name) + ".avi");
+  CoverageAnalysis a;
+  const Status s = analyze_video(video, options(), a);
+  ASSERT_TRUE(s.ok()) << s.message();
+  expect_coverage_matches_truth(a, 2.0 / 161.0 + 1e-9);
+  EXPECT_NEAR(a.px_per_m / r.px_per_m, 1.0, 0.03) << "px_per_m " << a.px_per_m;
+  EXPECT_EQ(identity_swaps(a), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hulls, FootageTest,
+    ::testing::Values(
+        Footage{"dark", cv::Scalar(48, 44, 40)}, Footage{"light", cv::Scalar(232, 236, 238)},
+        Footage{"orange", cv::Scalar(40, 90, 220)},
+        Footage{"light_on_dark_water", cv::Scalar(232, 236, 238), cv::Scalar(70, 60, 30)},
+        Footage{"dark_on_brown_water", cv::Scalar(48, 44, 40), cv::Scalar(60, 110, 140)},
+        Footage{"light_shadows_vignette", cv::Scalar(232, 236, 238), WaterTexture::default_bgr(), true, 0.5},
+        Footage{"dark_shadows_vignette", cv::Scalar(48, 44, 40), WaterTexture::default_bgr(), true, 0.5},
+        Footage{"dark_jpeg20", cv::Scalar(48, 44, 40), WaterTexture::default_bgr(), false, 0.3, 20},
+        Footage{"light_jpeg20", cv::Scalar(232, 236, 238), WaterTexture::default_bgr(), false, 0.3, 20}),
+    [](const ::testing::TestParamInfo<Footage>& p) { return std::string(p.param.name); });
+
+// Tests that labels given on a later frame (--labels-frame) skip the unusable frames before it: a video whose
+// first 8 frames are blank grey is analyzed from frame 8 with that frame's labels, within 1 point of the
+// truth over the same frames.
+TEST_F(CoverageAnalyzerTest, LabelsOnALaterFrame) {
+  RenderOptions r;
+  r.noise = NoiseLevel::kGlint;
+  r.hull = HullPaint::of(cv::Scalar(232, 236, 238));
+  render(r, "later.avi");
+  constexpr int kBlank = 8;
+  const std::string spoiled = dir + "/spoiled.avi";
+  {
+    cv::VideoCapture in(video, cv::CAP_FFMPEG);
+    ASSERT_TRUE(in.isOpened());
+    cv::Mat frame;
+    ASSERT_TRUE(in.read(frame));
+    cv::VideoWriter out(spoiled, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                        frame.size());
+    ASSERT_TRUE(out.isOpened());
+    for (int k = 0; !frame.empty(); ++k) {
+      if (k < kBlank) frame.setTo(cv::Scalar(128, 128, 128));
+      out.write(frame);
+      if (!in.read(frame)) break;
+    }
+  }
+  AnalyzeOptions o = options();
+  CoverageAnalysis a;
+  ASSERT_FALSE(analyze_video(spoiled, o, a).ok());  // nothing to see on frame 0
+  for (size_t l = 0; l < labels.size(); ++l)
+    o.labels[l].seed_px = *truth.frames[kBlank].vehicle_px[label_agent[l]];
+  o.labels_frame = kBlank;
+  const Status s = analyze_video(spoiled, o, a);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_EQ(a.frames.size(), truth.frames.size() - kBlank);
+  EXPECT_EQ(a.frames.front().frame, kBlank);
+  for (size_t radius = 0; radius < kRadii.size(); ++radius) {
+    double covered = 0.0;
+    for (size_t k = kBlank; k < truth.frames.size(); ++k) covered += truth.frames[k].covered[radius];
+    EXPECT_NEAR(a.coverage(radius), covered / static_cast<double>(a.frames.size()), 0.01)
+        << kRadii[radius] << " m, px_per_m " << a.px_per_m;
+  }
+  o.labels_frame = 1000;
+  const Status past = analyze_video(spoiled, o, a);
+  ASSERT_FALSE(past.ok());
+  EXPECT_EQ(past.message(), "--labels-frame: the video has only 161 frames");
 }
 
 // Tests that a given --px-per-m is used as is and the outputs (csv files, samples) are written.

@@ -13,8 +13,9 @@
 
 namespace flotilla::video::testing {
 
-/// The crossing scenario over `duration_s` sampled every `tick_s`.
-inline Recording crossing_recording(double duration_s = 16.0, double tick_s = 0.1) {
+/// The crossing scenario over `duration_s` sampled every `tick_s`, "cross" starting `phase_m` further on
+/// (with 0 some frames are at exact tangency, where the smallest position error flips the frame).
+inline Recording crossing_recording(double duration_s = 16.0, double tick_s = 0.1, double phase_m = 0.0) {
   Recording r;
   r.agents = {AgentTrack{"v1", Role::kVip, {}}, AgentTrack{"ph", Role::kPhotographer, {}},
               AgentTrack{"cross", Role::kProtector, {}}, AgentTrack{"idle", Role::kProtector, {}},
@@ -33,7 +34,7 @@ inline Recording crossing_recording(double duration_s = 16.0, double tick_s = 0.
     };
     add(r.agents[0], 0.0, 0.0, 0.3, 0.0);
     add(r.agents[1], 12.0, 0.0, std::numbers::pi, 0.0);
-    add(r.agents[2], 6.0, -8.0 + speed * t, std::numbers::pi / 2, speed);
+    add(r.agents[2], 6.0, -8.0 + phase_m + speed * t, std::numbers::pi / 2, speed);
     add(r.agents[3], 3.0, 7.0, 1.0, 0.0);
     add(r.agents[4], -2.0 + 0.5 * t, -9.0, 0.0, 0.5);
   }

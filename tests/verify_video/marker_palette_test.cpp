@@ -21,7 +21,7 @@ double hue_gap_deg(double a, double b) {
 TEST(MarkerPaletteTest, ColoursAreDarkAndDistinct) {
   const auto& palette = marker_palette();
   ASSERT_EQ(palette.size(), 8u);
-  const cv::Scalar w = WaterTexture::base_bgr();
+  const cv::Scalar w = WaterTexture::default_bgr();
   double water_chroma = 0.0;
   const double water_hue =
       hue_deg(static_cast<int>(w[0]), static_cast<int>(w[1]), static_cast<int>(w[2]), water_chroma);

@@ -39,6 +39,36 @@ TEST(VideoCliTest, UsageErrorsExit2) {
   EXPECT_NE(err4.str().find("unknown option --bogus"), std::string::npos);
 }
 
+// Tests that the look options (hull and water colours, shadows, vignetting, compression) and --labels-frame
+// refuse bad values with one message naming the option.
+TEST(VideoCliTest, BadLookOptionsExit2) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--hull", "pink"},
+       "--hull: 'pink' is not a colour RRGGBB (six hex digits, e.g. eeece8) or one of dark, "
+       "light, orange"},
+      {{"--water", "12345g"}, "--water: '12345g' is not a colour RRGGBB"},
+      {{"--shadows", "yes"}, "--shadows: 'yes' must be on or off"},
+      {{"--vignette", "0.95"}, "--vignette: must be in 0..0.9"},
+      {{"--jpeg-quality", "101"}, "--jpeg-quality: must be in 0..100"},
+  };
+  const auto dir = std::filesystem::temp_directory_path() / "flotilla_video_cli_look";
+  std::filesystem::create_directories(dir);
+  testing::write_poses_csv(dir.string(), testing::crossing_recording(1.0));
+  for (const auto& [extra, message] : cases) {
+    std::vector<std::string> args = {dir.string(), "--out", (dir / "x.avi").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::ostringstream out, err;
+    const int code = run_render(args, out, err);
+    EXPECT_NE(err.str().find(message), std::string::npos) << err.str();
+    // Option values are checked before the recording is read (2) or when the render starts (1).
+    EXPECT_TRUE(code == 2 || code == 1) << code;
+  }
+  std::ostringstream out, err;
+  EXPECT_EQ(
+      run_analyze({"v.avi", "--labels", "vip@1,1", "photographer@2,2", "--labels-frame", "-1"}, out, err), 2);
+  EXPECT_NE(err.str().find("--labels-frame: must be >= 0"), std::string::npos) << err.str();
+}
+
 // Tests that a missing recording or video exits 1 with one clear error.
 TEST(VideoCliTest, MissingFilesExit1) {
   std::ostringstream out, err;

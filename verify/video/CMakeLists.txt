@@ -13,6 +13,8 @@ add_library(flotilla_video STATIC
   water_texture.cpp
   annotation.cpp
   boat_segmenter.cpp
+  hull_appearance.cpp
+  water_model.cpp
   coverage_analyzer.cpp
   identity_tracker.cpp
   marker_palette.cpp

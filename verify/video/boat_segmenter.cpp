@@ -1,22 +1,11 @@
 #include "verify/video/boat_segmenter.h"
 
 #include <algorithm>
-#include <array>
 
 #include <opencv2/imgproc.hpp>
 
 namespace flotilla::video {
 namespace {
-
-/// The brightness at which `fraction` of the histogram's mass lies below.
-int percentile(const std::array<double, 256>& hist, double total, double fraction) {
-  double seen = 0.0;
-  for (int v = 0; v < 256; ++v) {
-    seen += hist[static_cast<size_t>(v)];
-    if (seen >= fraction * total) return v;
-  }
-  return 255;
-}
 
 /// Merges overlapping rectangles until none overlap.
 void merge_overlapping(std::vector<cv::Rect>& rects) {
@@ -36,65 +25,57 @@ void merge_overlapping(std::vector<cv::Rect>& rects) {
   }
 }
 
-}  // namespace
-
-void max_channel(const cv::Mat& bgr, cv::Mat& out) {
-  std::array<cv::Mat, 3> planes;
-  cv::split(bgr, planes.data());
-  cv::max(planes[0], planes[1], out);
-  cv::max(out, planes[2], out);
+/// Fills the holes of every region of `mask` (CV_8UC1, 0/255).
+void fill_holes(cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::drawContours(mask, outlines, -1, cv::Scalar(255), cv::FILLED);
 }
 
-int otsu_level(const std::vector<double>& histogram) {
-  double total = 0.0;
-  double weighted = 0.0;
-  for (size_t v = 0; v < histogram.size(); ++v) {
-    total += histogram[v];
-    weighted += static_cast<double>(v) * histogram[v];
-  }
-  if (total <= 0.0) return -1;
-  double below = 0.0;
-  double below_weighted = 0.0;
-  double best = -1.0;
-  int best_level = -1;
-  for (size_t t = 1; t < histogram.size(); ++t) {
-    below += histogram[t - 1];
-    below_weighted += static_cast<double>(t - 1) * histogram[t - 1];
-    const double above = total - below;
-    if (below <= 0.0 || above <= 0.0) continue;
-    const double mean_below = below_weighted / below;
-    const double mean_above = (weighted - below_weighted) / above;
-    const double between = below * above * (mean_below - mean_above) * (mean_below - mean_above);
-    if (between > best) {
-      best = between;
-      best_level = static_cast<int>(t);
-    }
-  }
-  return best_level;
+}  // namespace
+
+bool BoatSegmenter::learn(const cv::Mat& frame_bgr, const std::vector<Point2>& points_px,
+                          const std::vector<cv::Vec3b>& known_bgr) {
+  if (frame_bgr.empty() || frame_bgr.type() != CV_8UC3) return false;
+  water_.fit(frame_bgr, boat_length_px_);
+  double length_px = 0.0;
+  HullAppearance learned = learn_hull_appearance(frame_bgr, water_, points_px, options_.pixels, length_px);
+  if (learned.colours.empty()) return false;
+  // Once the boat's size is known, refit the water with a window of a few boat lengths and learn again.
+  boat_length_px_ = length_px;
+  water_.fit(frame_bgr, boat_length_px_);
+  HullAppearance refined = learn_hull_appearance(frame_bgr, water_, points_px, options_.pixels, length_px);
+  appearance_ = refined.colours.empty() ? std::move(learned) : std::move(refined);
+  const cv::Vec3b water = water_.median_bgr();
+  for (const cv::Vec3b& c : known_bgr) appearance_.colours.push_back(relative_difference(c.val, water.val));
+  return true;
 }
 
 std::vector<Blob> BoatSegmenter::segment(const cv::Mat& frame_bgr) {
-  last_level_ = -1;
   std::vector<Blob> blobs;
   if (frame_bgr.empty() || frame_bgr.type() != CV_8UC3) return blobs;
-  const int step = std::min(frame_bgr.cols, frame_bgr.rows) >= 128 ? 4 : 1;
 
-  // (1) Water level and candidate regions on a subsampled copy.
-  cv::resize(frame_bgr, small_, cv::Size(frame_bgr.cols / step, frame_bgr.rows / step), 0, 0,
-             cv::INTER_NEAREST);
-  max_channel(small_, small_value_);
-  std::array<double, 256> hist{};
-  for (int r = 0; r < small_value_.rows; ++r) {
-    const uint8_t* row = small_value_.ptr<uint8_t>(r);
-    for (int c = 0; c < small_value_.cols; ++c) hist[row[c]] += 1.0;
+  // (1) The water; (2) candidate regions on the subsampled frame.
+  water_.fit(frame_bgr, boat_length_px_);
+  const PixelRule rule(appearance_, water_.spread(), options_.pixels);
+  const cv::Mat& small = water_.small();
+  const cv::Mat& small_water = water_.small_water();
+  // The rule's first test, a channel differing by min_contrast, vectorised: most pixels are water and stop
+  // here.
+  cv::absdiff(small, small_water, difference_);
+  cv::Mat channels[3];
+  cv::split(difference_, channels);
+  cv::max(channels[0], channels[1], contrast_);
+  cv::max(contrast_, channels[2], contrast_);
+  cv::threshold(contrast_, candidates_, options_.pixels.min_contrast - 0.5, 255, cv::THRESH_BINARY);
+  for (int y = 0; y < small.rows; ++y) {
+    const uint8_t* f = small.ptr<uint8_t>(y);
+    const uint8_t* w = small_water.ptr<uint8_t>(y);
+    uint8_t* c = candidates_.ptr<uint8_t>(y);
+    for (int x = 0; x < small.cols; ++x) {
+      if (c[x] != 0 && !rule.is_candidate(f + 3 * x, w + 3 * x, options_.candidate_share_scale)) c[x] = 0;
+    }
   }
-  const double total = static_cast<double>(small_value_.total());
-  const int water = percentile(hist, total, 0.5);
-  const int spread = water - percentile(hist, total, 0.16);
-  last_water_ = water;
-  const double coarse_level = water - std::max(options_.min_contrast, 4.0 * spread);
-  if (coarse_level <= 0.0) return blobs;
-  cv::threshold(small_value_, candidates_, coarse_level - 0.5, 255, cv::THRESH_BINARY_INV);
   if (cv::countNonZero(candidates_) == 0) return blobs;
   cv::dilate(candidates_, candidates_, cv::Mat(), cv::Point(-1, -1), 2);
   cv::Mat labels_small;
@@ -102,6 +83,7 @@ std::vector<Blob> BoatSegmenter::segment(const cv::Mat& frame_bgr) {
   cv::Mat centroids_small;
   const int n_small =
       cv::connectedComponentsWithStats(candidates_, labels_small, stats_small, centroids_small, 8);
+  const int step = water_.step();
   const cv::Rect image(0, 0, frame_bgr.cols, frame_bgr.rows);
   std::vector<cv::Rect> windows;
   for (int i = 1; i < n_small; ++i) {
@@ -113,32 +95,27 @@ std::vector<Blob> BoatSegmenter::segment(const cv::Mat& frame_bgr) {
   }
   merge_overlapping(windows);
 
-  // (2) One Otsu level over all windows, brightness clipped at the water level.
-  std::vector<cv::Mat> values(windows.size());
-  std::vector<double> window_hist(256, 0.0);
-  for (size_t w = 0; w < windows.size(); ++w) {
-    max_channel(frame_bgr(windows[w]), values[w]);
-    for (int r = 0; r < values[w].rows; ++r) {
-      const uint8_t* row = values[w].ptr<uint8_t>(r);
-      for (int c = 0; c < values[w].cols; ++c) window_hist[std::min<int>(row[c], water)] += 1.0;
-    }
-  }
-  int level = otsu_level(window_hist);
-  if (level < 0) level = static_cast<int>(coarse_level);
-  level = std::min(level, static_cast<int>(water - options_.min_contrast));
-  last_level_ = level;
-
-  // (3) Threshold, clean up and split each window; (4) the blob rule.
+  // (3) Classify each window's pixels, clean up, fill holes, split; (4) the blob rule.
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
   cv::Mat binary;
   cv::Mat labels;
   cv::Mat stats;
   cv::Mat centroids;
   std::vector<cv::Point> points;
-  for (size_t w = 0; w < windows.size(); ++w) {
-    cv::threshold(values[w], binary, level - 0.5, 255, cv::THRESH_BINARY_INV);
+  for (const cv::Rect& window : windows) {
+    water_.water_in(window, window_water_);
+    binary.create(window.size(), CV_8UC1);
+    for (int y = 0; y < window.height; ++y) {
+      const uint8_t* f = frame_bgr.ptr<uint8_t>(window.y + y) + 3 * window.x;
+      const uint8_t* w = window_water_.ptr<uint8_t>(y);
+      uint8_t* b = binary.ptr<uint8_t>(y);
+      for (int x = 0; x < window.width; ++x) b[x] = rule.is_boat(f + 3 * x, w + 3 * x) ? 255 : 0;
+    }
+    // Holes are filled first too: the thin rim of hull around a deck marker would not survive the opening.
+    fill_holes(binary);
     cv::morphologyEx(binary, binary, cv::MORPH_OPEN, kernel);
     cv::morphologyEx(binary, binary, cv::MORPH_CLOSE, kernel);
+    fill_holes(binary);
     const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8);
     for (int i = 1; i < n; ++i) {
       const double area = stats.at<int>(i, cv::CC_STAT_AREA);
@@ -147,7 +124,7 @@ std::vector<Blob> BoatSegmenter::segment(const cv::Mat& frame_bgr) {
                            stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
       Blob b;
       b.mask = (labels(local) == i);
-      b.bbox_px = local + windows[w].tl();
+      b.bbox_px = local + window.tl();
       b.area_px = area;
       b.touches_border = b.bbox_px.x == 0 || b.bbox_px.y == 0 || b.bbox_px.br().x == frame_bgr.cols ||
                          b.bbox_px.br().y == frame_bgr.rows;

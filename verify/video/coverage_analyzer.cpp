@@ -29,6 +29,7 @@ Status check_options(const AnalyzeOptions& o) {
   if (!(o.px_per_m >= 0.0)) return Status::error("--px-per-m: must be > 0");
   if (o.samples < 0) return Status::error("--samples: must be >= 0");
   if (o.max_frames < 0) return Status::error("--max-frames: must be >= 0");
+  if (o.labels_frame < 0) return Status::error("--labels-frame: must be >= 0");
   for (const auto& m : o.markers) {
     const auto named = [&m](const VehicleLabel& l) { return l.name == m.label; };
     if (std::none_of(o.labels.begin(), o.labels.end(), named))
@@ -162,7 +163,7 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
   cv::VideoCapture capture(video_path, cv::CAP_FFMPEG);
   if (!capture.isOpened()) return Status::error("video '" + video_path + "': not a video FFmpeg can read");
   const double reported = capture.get(cv::CAP_PROP_FRAME_COUNT);
-  int planned = reported > 0 ? static_cast<int>(reported) : 0;
+  int planned = reported > 0 ? std::max(0, static_cast<int>(reported) - options.labels_frame) : 0;
   if (options.max_frames > 0)
     planned = planned > 0 ? std::min(planned, options.max_frames) : options.max_frames;
   std::vector<int> sample_frames;
@@ -181,12 +182,33 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
   const std::vector<size_t> table_track = marker_tracks(table, options.labels);
   std::vector<IdentityFix> fixes;
   std::optional<cv::VideoWriter> annotated;
+  std::vector<Point2> label_points;
+  for (const auto& l : options.labels) label_points.push_back(l.seed_px);
+  // Deck markers are colours known to be on hulls; the palette is made for dark hulls, so that one too (the
+  // learned colours of a marked boat are its marker's: the marker covers its middle).
+  std::vector<cv::Vec3b> known_colours;
+  if (options.use_markers) {
+    known_colours.emplace_back(48, 44, 40);
+    for (const auto& m : marker_palette()) {
+      known_colours.emplace_back(static_cast<uint8_t>(m.bgr[0]), static_cast<uint8_t>(m.bgr[1]),
+                                 static_cast<uint8_t>(m.bgr[2]));
+    }
+  }
   cv::Mat frame;
   int index = 0;
-  while ((options.max_frames == 0 || index < options.max_frames) && capture.read(frame) && !frame.empty()) {
+  while ((options.max_frames == 0 || static_cast<int>(out.frames.size()) < options.max_frames) &&
+         capture.read(frame) && !frame.empty()) {
+    if (index < options.labels_frame) {  // footage before the labels is not analyzed
+      ++index;
+      continue;
+    }
+    if (index == options.labels_frame && !segmenter.learn(frame, label_points, known_colours)) {
+      return Status::error("--labels: nothing differs from the water near any label on frame " +
+                           std::to_string(index));
+    }
     const std::vector<Blob> blobs = segmenter.segment(frame);
-    if (index == 0) {
-      if (auto s = tracker.start(options.labels, blobs); !s) return s;
+    if (index == options.labels_frame) {
+      if (auto s = tracker.start(options.labels, blobs, index); !s) return s;
     } else {
       fixes.clear();
       if (!table.empty()) {
@@ -211,8 +233,10 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
       record.merged_tracks += t.merged;
       record.fixed_tracks += t.fixed;
     }
-    const bool sampled = std::find(sample_frames.begin(), sample_frames.end(), index) != sample_frames.end();
-    if (sampled) samples.emplace_back(index, frame.clone());
+    const int analyzed = static_cast<int>(out.frames.size());
+    const bool sampled =
+        std::find(sample_frames.begin(), sample_frames.end(), analyzed) != sample_frames.end();
+    if (sampled) samples.emplace_back(analyzed, frame.clone());
     if (!options.annotated_video.empty()) {
       const double current_scale = options.px_per_m > 0.0
                                        ? options.px_per_m
@@ -238,7 +262,10 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
     out.frames.push_back(std::move(record));
     ++index;
   }
-  if (out.frames.empty()) return Status::error("video '" + video_path + "': no frames could be decoded");
+  if (out.frames.empty()) {
+    return Status::error(index > 0 ? "--labels-frame: the video has only " + std::to_string(index) + " frames"
+                                   : "video '" + video_path + "': no frames could be decoded");
+  }
 
   out.scale_estimated = options.px_per_m <= 0.0;
   out.boat_length_px = scale.long_axis_px().value_or(0.0);
@@ -263,11 +290,11 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
   if (auto s = write_text(options.out_dir + "/frames.csv", frames_csv(out)); !s) return s;
   for (auto& [k, image] : samples) {
     const AnalyzedFrame& f = out.frames[static_cast<size_t>(k)];
-    FrameAnnotation a{out.names, f.positions_px, {}, rpx, f.blocked, k};
+    FrameAnnotation a{out.names, f.positions_px, {}, rpx, f.blocked, f.frame};
     a.lost.assign(out.names.size(), false);
     draw_annotation(image, a);
     char name[64];
-    std::snprintf(name, sizeof name, "/sample_%06d.png", k);
+    std::snprintf(name, sizeof name, "/sample_%06d.png", f.frame);
     if (!cv::imwrite(options.out_dir + name, image))
       return Status::error("--out: cannot write " + options.out_dir + name);
   }

@@ -19,13 +19,15 @@ struct AnalyzeOptions {
   double boat_length_m = 1.1;  ///< known hull length, for the scale
   double px_per_m = 0.0;       ///< > 0: use this scale instead of estimating it
   std::vector<double> radii_m = {1.5, 3.0, 5.0};
-  std::vector<VehicleLabel> labels;  ///< first-frame identities (exactly one vip and one photographer)
-  std::string out_dir;               ///< empty: write no files
-  int samples = 4;                   ///< annotated sample PNGs written to out_dir
-  int max_frames = 0;                ///< 0 = every frame
-  std::string scenario;              ///< row name; empty = the video's file name without extension
-  std::string annotated_video;       ///< non-empty: also write an annotated .avi/.mp4 here
-  bool use_markers = false;          ///< identify boats by their colour markers (marker_palette.h) too
+  std::vector<VehicleLabel>
+      labels;                   ///< identities on frame labels_frame (exactly one vip and one photographer)
+  int labels_frame = 0;         ///< the frame the labels are given on; earlier frames are not analyzed
+  std::string out_dir;          ///< empty: write no files
+  int samples = 4;              ///< annotated sample PNGs written to out_dir
+  int max_frames = 0;           ///< 0 = every frame
+  std::string scenario;         ///< row name; empty = the video's file name without extension
+  std::string annotated_video;  ///< non-empty: also write an annotated .avi/.mp4 here
+  bool use_markers = false;     ///< identify boats by their colour markers (marker_palette.h) too
   std::vector<MarkerEntry>
       markers;  ///< colour -> label; empty with use_markers: default_marker_table(labels)
 };
@@ -56,9 +58,9 @@ struct CoverageAnalysis {
 
 /// Analyzes `video_path` with `options` into `out`, writing DIR/coverage.csv, DIR/frames.csv and
 /// DIR/sample_<frame>.png when options.out_dir is set. Fails with one message naming the thing: a missing or
-/// unreadable video, a file that is not a video, bad labels, a marker table naming a label not in --labels,
-/// no boat near a label, a scale that cannot be estimated (then give --px-per-m), or an output that cannot be
-/// written.
+/// unreadable video, a file that is not a video, bad labels, a labels frame past the end, nothing that
+/// differs from the water near any label, a marker table naming a label not in --labels, no boat near a
+/// label, a scale that cannot be estimated (then give --px-per-m), or an output that cannot be written.
 [[nodiscard]] Status analyze_video(const std::string& video_path, const AnalyzeOptions& options,
                                    CoverageAnalysis& out);
 

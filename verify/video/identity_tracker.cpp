@@ -51,9 +51,11 @@ double distance_to_blob(Point2 p, const Blob& blob) {
   return std::sqrt(best);
 }
 
-Status IdentityTracker::start(const std::vector<VehicleLabel>& labels, const std::vector<Blob>& blobs) {
+Status IdentityTracker::start(const std::vector<VehicleLabel>& labels, const std::vector<Blob>& blobs,
+                              int frame) {
   tracks_.clear();
-  if (blobs.empty()) return Status::error("--labels: no boats found on the first frame");
+  const std::string on_frame = frame == 0 ? "the first frame" : "frame " + std::to_string(frame);
+  if (blobs.empty()) return Status::error("--labels: no boats found on " + on_frame);
   std::vector<int> owners(blobs.size(), 0);
   std::vector<size_t> chosen;
   for (const auto& label : labels) {
@@ -68,7 +70,7 @@ Status IdentityTracker::start(const std::vector<VehicleLabel>& labels, const std
     }
     if (best_d > 3.0 * blobs[best].long_axis_px) {
       return Status::error("--labels: no boat near " + label.name + "@" + std::to_string(label.seed_px.x) +
-                           "," + std::to_string(label.seed_px.y) + " on the first frame");
+                           "," + std::to_string(label.seed_px.y) + " on " + on_frame);
     }
     chosen.push_back(best);
     ++owners[best];
@@ -118,8 +120,12 @@ void IdentityTracker::split_shared_blob(const Blob& blob, const std::vector<size
                                         std::vector<Point2>& out) const {
   out.clear();
   for (size_t i : owners) out.push_back(tracks_[i].position_px);
-  std::vector<Point2> sums(out.size());
-  std::vector<double> counts(out.size());
+  split_blob(blob, out);
+}
+
+void split_blob(const Blob& blob, std::vector<Point2>& centres) {
+  std::vector<Point2> sums(centres.size());
+  std::vector<double> counts(centres.size());
   for (int iteration = 0; iteration < kLloydIterations; ++iteration) {
     std::fill(sums.begin(), sums.end(), Point2{});
     std::fill(counts.begin(), counts.end(), 0.0);
@@ -129,18 +135,43 @@ void IdentityTracker::split_shared_blob(const Blob& blob, const std::vector<size
         if (row[x] == 0) continue;
         const Point2 p{blob.bbox_px.x + x + 0.5, blob.bbox_px.y + y + 0.5};
         size_t nearest = 0;
-        for (size_t k = 1; k < out.size(); ++k) {
-          if (dist(p, out[k]) < dist(p, out[nearest])) nearest = k;
+        for (size_t k = 1; k < centres.size(); ++k) {
+          if (dist(p, centres[k]) < dist(p, centres[nearest])) nearest = k;
         }
         sums[nearest].x += p.x;
         sums[nearest].y += p.y;
         counts[nearest] += 1.0;
       }
     }
-    for (size_t k = 0; k < out.size(); ++k) {
-      if (counts[k] > 0.0) out[k] = {sums[k].x / counts[k], sums[k].y / counts[k]};
+    for (size_t k = 0; k < centres.size(); ++k) {
+      if (counts[k] > 0.0) centres[k] = {sums[k].x / counts[k], sums[k].y / counts[k]};
     }
   }
+}
+
+Point2 own_part_of_blob(const Blob& blob, Point2 predicted_px, int parts) {
+  // Seeds: the prediction, then each time the blob pixel farthest from every seed so far.
+  std::vector<Point2> centres{predicted_px};
+  while (static_cast<int>(centres.size()) < parts) {
+    Point2 farthest = centres.front();
+    double best = -1.0;
+    for (int y = 0; y < blob.mask.rows; ++y) {
+      const uint8_t* row = blob.mask.ptr<uint8_t>(y);
+      for (int x = 0; x < blob.mask.cols; ++x) {
+        if (row[x] == 0) continue;
+        const Point2 p{blob.bbox_px.x + x + 0.5, blob.bbox_px.y + y + 0.5};
+        double d = std::numeric_limits<double>::infinity();
+        for (const Point2& c : centres) d = std::min(d, dist(p, c));
+        if (d > best) {
+          best = d;
+          farthest = p;
+        }
+      }
+    }
+    centres.push_back(farthest);
+  }
+  split_blob(blob, centres);
+  return centres.front();
 }
 
 void IdentityTracker::update(const std::vector<Blob>& blobs, const std::vector<IdentityFix>& fixes) {
@@ -230,8 +261,13 @@ void IdentityTracker::update(const std::vector<Blob>& blobs, const std::vector<I
     if (owners[j].empty()) continue;
     if (owners[j].size() == 1) {
       const size_t i = owners[j][0];
-      // A fixed track alone on a blob of several boats (an unlabelled one touching it) sits at its marker.
-      measured[i] = fix[i] && area_slots[j] > 1 ? fix[i]->position_px : blobs[j].centroid_px;
+      // A track alone on a blob of several boats' area (an unlabelled boat, or on light hulls a glint,
+      // touching it) sits at its marker, or else at its own part of the blob.
+      if (area_slots[j] == 1) {
+        measured[i] = blobs[j].centroid_px;
+      } else {
+        measured[i] = fix[i] ? fix[i]->position_px : own_part_of_blob(blobs[j], predicted[i], area_slots[j]);
+      }
       seen[i] = true;
       const Blob& b = blobs[j];
       if (!b.touches_border && b.area_px > 0.6 * single_area_px_ && b.area_px < 1.5 * single_area_px_) {

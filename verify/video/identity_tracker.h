@@ -64,10 +64,12 @@ class IdentityTracker {
  public:
   explicit IdentityTracker(TrackerOptions options = {}) : options_(options) {}
 
-  /// Seeds one track per label on the first frame's `blobs`: each label takes the blob containing its seed
-  /// pixel, else the blob with the nearest centroid. Two labels may share a blob (boats touching).
-  /// Fails naming the label if no blob lies within 3 blob lengths of it, or if `blobs` is empty.
-  [[nodiscard]] Status start(const std::vector<VehicleLabel>& labels, const std::vector<Blob>& blobs);
+  /// Seeds one track per label on the labels frame's `blobs` (frame number `frame`, for messages): each label
+  /// takes the blob containing its seed pixel, else the blob with the nearest centroid. Two labels may share
+  /// a blob (boats touching). Fails naming the label if no blob lies within 3 blob lengths of it, or if
+  /// `blobs` is empty.
+  [[nodiscard]] Status start(const std::vector<VehicleLabel>& labels, const std::vector<Blob>& blobs,
+                             int frame = 0);
 
   /// Advances every track by one frame using that frame's `blobs` and the identities read off them: a fix
   /// naming a track or blob out of range is ignored, as are all but the first fix per track.
@@ -91,6 +93,13 @@ class IdentityTracker {
   double single_area_px_ = 0.0;
   double boat_length_px_ = 0.0;
 };
+
+/// Splits `blob`'s pixels between `centres` (the seeds, moved to the parts' centroids) by k-means.
+void split_blob(const Blob& blob, std::vector<Point2>& centres);
+
+/// The centroid of one boat's part of a blob that holds `parts` boats' area: k-means seeded at the boat's
+/// predicted position and at the blob's pixels farthest from it.
+[[nodiscard]] Point2 own_part_of_blob(const Blob& blob, Point2 predicted_px, int parts);
 
 /// Distance in pixels from `p` to the nearest pixel centre of `blob` (0 if `p` is on one of its pixels).
 [[nodiscard]] double distance_to_blob(Point2 p, const Blob& blob);

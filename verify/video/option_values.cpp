@@ -113,4 +113,20 @@ std::string radius_label(double radius_m) {
   return buffer;
 }
 
+Status parse_rgb_hex(std::string_view text, std::string_view option, std::array<uint8_t, 3>& rgb) {
+  const auto bad = [&] {
+    return Status::error(std::string(option) + ": '" + std::string(text) +
+                         "' is not a colour RRGGBB (six hex digits, e.g. eeece8)");
+  };
+  if (text.size() != 6) return bad();
+  for (size_t c = 0; c < 3; ++c) {
+    unsigned value = 0;
+    const char* first = text.data() + 2 * c;
+    const auto [end, ec] = std::from_chars(first, first + 2, value, 16);
+    if (ec != std::errc() || end != first + 2) return bad();
+    rgb[c] = static_cast<uint8_t>(value);
+  }
+  return Status();
+}
+
 }  // namespace flotilla::video

@@ -1,6 +1,8 @@
-// Parsers for the values of video command-line options: radius lists, image sizes, vehicle labels.
+// Parsers for the values of video command-line options: radius lists, image sizes, vehicle labels, colours.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +36,10 @@ struct VehicleLabel {
 
 /// Parses a finite number, all of `text`; names `option` in the failure message.
 [[nodiscard]] Status parse_number(std::string_view text, std::string_view option, double& out);
+
+/// Parses a colour "RRGGBB" (six hex digits, as in HTML without the '#') into `rgb`.
+[[nodiscard]] Status parse_rgb_hex(std::string_view text, std::string_view option,
+                                   std::array<uint8_t, 3>& rgb);
 
 /// A short name for a radius in column headers: 1.5 -> "1.5m", 3 -> "3m".
 [[nodiscard]] std::string radius_label(double radius_m);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -36,6 +37,8 @@ Status check_options(const RenderOptions& o) {
   if (o.blur_px < 0 || o.blur_px > 51) return Status::error("--blur: must be in 0..51");
   if ((o.width_px == 0) != (o.height_px == 0)) return Status::error("--size: give both width and height");
   if (o.truth_radii_m.empty()) return Status::error("--radii: need at least one radius");
+  if (!(o.vignette >= 0.0 && o.vignette <= 0.9)) return Status::error("--vignette: must be in 0..0.9");
+  if (o.jpeg_quality < 0 || o.jpeg_quality > 100) return Status::error("--jpeg-quality: must be in 0..100");
   return Status();
 }
 
@@ -134,7 +137,25 @@ Status render_video(const Recording& recording, const RenderOptions& options, co
   const double amplitude = options.noise == NoiseLevel::kNone    ? 8.0
                            : options.noise == NoiseLevel::kGlint ? 16.0
                                                                  : 28.0;
-  const WaterTexture water(size.width, size.height, options.seed, amplitude, std::max(8.0, 2.5 * length_px));
+  const WaterTexture water(size.width, size.height, options.seed, amplitude, std::max(8.0, 2.5 * length_px),
+                           options.water_bgr);
+  cv::Mat vignette_gain;  // CV_32FC3, 1 in the centre, 1 - vignette in the corners (quadratic in the radius)
+  if (options.vignette > 0.0) {
+    cv::Mat gain(size, CV_32FC1);
+    const double cx = 0.5 * (size.width - 1);
+    const double cy = 0.5 * (size.height - 1);
+    const double corner2 = cx * cx + cy * cy;
+    for (int y = 0; y < size.height; ++y) {
+      float* g = gain.ptr<float>(y);
+      for (int x = 0; x < size.width; ++x) {
+        const double r2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / corner2;
+        g[x] = static_cast<float>(1.0 - options.vignette * r2);
+      }
+    }
+    cv::cvtColor(gain, vignette_gain, cv::COLOR_GRAY2BGR);
+  }
+  const Point2 shadow_offset_px{0.15 * length_px, 0.15 * length_px};
+  constexpr double kShadowDepth = 0.25;
   std::optional<GlintField> glints;
   if (options.noise != NoiseLevel::kNone) {
     glints.emplace(size.width, size.height, recording.start_s, recording.end_s, length_px, options.seed);
@@ -161,6 +182,7 @@ Status render_video(const Recording& recording, const RenderOptions& options, co
   cv::RNG sensor_rng(options.seed * 7919 + 13);
   cv::Mat frame(size, CV_8UC3);
   cv::Mat noise;
+  std::vector<uint8_t> jpeg;
   std::vector<Point2> trail;
   for (int k = 0; k < scene->frames; ++k) {
     const double t = frame_time(recording, options, k);
@@ -176,13 +198,25 @@ Status render_video(const Recording& recording, const RenderOptions& options, co
                            p->true_m.y - 0.5 * options.boat_length_m * std::sin(p->true_heading_rad)};
         trail.push_back(camera.to_pixel(stern, ti));
       }
-      draw_wake(frame, trail, beam_px);
+      draw_wake(frame, trail, beam_px, options.water_bgr);
+    }
+    for (size_t i = 0; i < recording.agents.size() && options.shadows; ++i) {
+      const auto p = pose_at(recording.agents[i], t);
+      if (!p) continue;
+      draw_shadow(frame, camera.to_pixel(p->true_m, t), camera.image_angle_rad(p->true_heading_rad, t),
+                  length_px, beam_px, shadow_offset_px, kShadowDepth);
     }
     for (size_t i = 0; i < recording.agents.size(); ++i) {
       const auto p = pose_at(recording.agents[i], t);
       if (!p) continue;
       draw_hull(frame, camera.to_pixel(p->true_m, t), camera.image_angle_rad(p->true_heading_rad, t),
-                length_px, beam_px, marker[i]);
+                length_px, beam_px, marker[i], options.hull);
+    }
+    if (!vignette_gain.empty()) {
+      cv::Mat f;
+      frame.convertTo(f, CV_32FC3);
+      cv::multiply(f, vignette_gain, f);
+      f.convertTo(frame, CV_8UC3);
     }
     if (options.noise == NoiseLevel::kFull) {
       noise.create(size, CV_16SC3);
@@ -192,6 +226,10 @@ Status render_video(const Recording& recording, const RenderOptions& options, co
     if (options.blur_px > 1) {
       const int k_px = options.blur_px | 1;
       cv::GaussianBlur(frame, frame, cv::Size(k_px, k_px), 0.0);
+    }
+    if (options.jpeg_quality > 0) {  // the camera's own compression, before the container's
+      cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality});
+      frame = cv::imdecode(jpeg, cv::IMREAD_COLOR);
     }
     writer.write(frame);
   }

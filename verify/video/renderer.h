@@ -1,15 +1,20 @@
-// Synthetic overhead video of a recording: textured water, sun glint, oriented hulls with wakes, optional
-// camera drift, blur and sensor noise; writes the video and `<video>.truth.csv` (see truth_file.h).
+// Synthetic overhead video of a recording: textured water of any colour, sun glint, oriented hulls of any
+// colour with wakes and optional shadows, optional camera drift, vignetting, blur, sensor noise and strong
+// JPEG compression; writes the video and `<video>.truth.csv` (see truth_file.h).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "kb/status.h"
+#include "verify/video/boat_painter.h"
 #include "verify/video/marker_palette.h"
 #include "verify/video/recording.h"
 #include "verify/video/truth_file.h"
+#include "verify/video/water_texture.h"
 
 namespace flotilla::video {
 
@@ -40,6 +45,11 @@ struct RenderOptions {
   uint64_t seed = 1;
   std::vector<double> truth_radii_m = {1.5, 3.0, 5.0};
   MarkerMode markers = MarkerMode::kNone;
+  HullPaint hull;                                      ///< hull and cabin colours (dark by default)
+  cv::Scalar water_bgr = WaterTexture::default_bgr();  ///< the water's mean colour
+  bool shadows = false;   ///< each hull casts a shadow (water 25 % darker), down and to the right
+  double vignette = 0.0;  ///< 0..0.9: brightness lost in the image corners (lens vignetting)
+  int jpeg_quality = 0;   ///< 1..100: every frame passes through JPEG at this quality; 0 = not
 };
 
 /// What a render produced.

@@ -15,19 +15,21 @@ namespace {
 constexpr const char* kRenderUsage =
     "usage: render RECORDING_DIR --out VIDEO(.avi|.mp4) [--px-per-m 20] [--fps 10] [--boat-length-m 1.1]\n"
     "              [--boat-beam-m 0.5] [--noise none|glint|full] [--drift-px 0] [--blur 0] [--size WxH]\n"
-    "              [--seed 1] [--radii 1.5,3,5] [--markers none|id]\n"
+    "              [--seed 1] [--radii 1.5,3,5] [--markers none|id] [--hull dark|light|orange|RRGGBB]\n"
+    "              [--water RRGGBB] [--shadows off|on] [--vignette 0] [--jpeg-quality 0]\n"
     "Renders RECORDING_DIR/poses.csv as a synthetic overhead video and writes VIDEO.truth.csv.\n"
     "--markers id paints vehicle k of the recording with marker colour k and prints the table for analyze.\n";
 constexpr const char* kAnalyzeUsage =
     "usage: analyze VIDEO --labels vip@X,Y photographer@X,Y NAME@X,Y... [--boat-length-m 1.1 | --px-per-m "
     "N]\n"
     "              [--radii 1.5,3,5] [--out DIR] [--samples 4] [--max-frames 0] [--scenario NAME]\n"
-    "              [--annotate VIDEO] [--markers default|NAME=COLOUR,...]\n"
+    "              [--annotate VIDEO] [--markers default|NAME=COLOUR,...] [--labels-frame 0]\n"
     "Tracks the labelled boats and prints the fraction of frames in which the photographer's line of sight "
     "to\n"
     "the VIP is blocked by a protector's disk, per radius; --out writes coverage.csv, frames.csv, samples.\n"
     "--markers also identifies boats by their deck colour (default: label k has colour k of red, yellow,\n"
-    "green, magenta, orange, violet, teal, pink), so identities survive merges and dropouts.\n";
+    "green, magenta, orange, violet, teal, pink), so identities survive merges and dropouts.\n"
+    "--labels-frame N: the labels are positions on frame N; frames before it are not analyzed.\n";
 
 /// A parsed command line: one positional argument and --name value pairs (--labels takes several values).
 struct ParsedArgs {
@@ -91,7 +93,8 @@ int run_render(const std::vector<std::string>& args, std::ostream& out, std::ost
   ParsedArgs p;
   if (auto e = parse_args(args,
                           {"--out", "--px-per-m", "--fps", "--boat-length-m", "--boat-beam-m", "--noise",
-                           "--drift-px", "--blur", "--size", "--seed", "--radii", "--markers"},
+                           "--drift-px", "--blur", "--size", "--seed", "--radii", "--markers", "--hull",
+                           "--water", "--shadows", "--vignette", "--jpeg-quality"},
                           p)) {
     err << "error: render: " << *e << "\n" << kRenderUsage;
     return 2;
@@ -142,6 +145,34 @@ int run_render(const std::vector<std::string>& args, std::ostream& out, std::ost
       s = Status::error("--markers: '" + *markers + "' must be none or id");
     }
   }
+  if (const auto* hull = string_option(p, "--hull"); s && hull) {
+    std::array<uint8_t, 3> rgb{};
+    if (*hull == "dark") {
+      rgb = {0x28, 0x2c, 0x30};
+    } else if (*hull == "light") {
+      rgb = {0xee, 0xec, 0xe8};
+    } else if (*hull == "orange") {
+      rgb = {0xdc, 0x5a, 0x28};
+    } else {
+      s = parse_rgb_hex(*hull, "--hull", rgb);
+      if (!s) s = Status::error(s.message() + " or one of dark, light, orange");
+    }
+    if (s) o.hull = HullPaint::of(cv::Scalar(rgb[2], rgb[1], rgb[0]));
+  }
+  if (const auto* water = string_option(p, "--water"); s && water) {
+    std::array<uint8_t, 3> rgb{};
+    s = parse_rgb_hex(*water, "--water", rgb);
+    if (s) o.water_bgr = cv::Scalar(rgb[2], rgb[1], rgb[0]);
+  }
+  if (const auto* shadows = string_option(p, "--shadows"); s && shadows) {
+    if (*shadows == "on" || *shadows == "off") {
+      o.shadows = *shadows == "on";
+    } else {
+      s = Status::error("--shadows: '" + *shadows + "' must be on or off");
+    }
+  }
+  if (s) s = number_option(p, "--vignette", o.vignette);
+  if (s) s = int_option(p, "--jpeg-quality", o.jpeg_quality);
   if (!s) {
     err << "error: render: " << s.message() << "\n";
     return 2;
@@ -166,7 +197,7 @@ int run_analyze(const std::vector<std::string>& args, std::ostream& out, std::os
   ParsedArgs p;
   if (auto e = parse_args(args,
                           {"--labels", "--boat-length-m", "--px-per-m", "--radii", "--out", "--samples",
-                           "--max-frames", "--scenario", "--annotate", "--markers"},
+                           "--max-frames", "--scenario", "--annotate", "--markers", "--labels-frame"},
                           p)) {
     err << "error: analyze: " << *e << "\n" << kAnalyzeUsage;
     return 2;
@@ -189,6 +220,8 @@ int run_analyze(const std::vector<std::string>& args, std::ostream& out, std::os
   if (s && p.options.count("--px-per-m") && !(o.px_per_m > 0.0)) s = Status::error("--px-per-m: must be > 0");
   if (s) s = int_option(p, "--samples", o.samples);
   if (s) s = int_option(p, "--max-frames", o.max_frames);
+  if (s) s = int_option(p, "--labels-frame", o.labels_frame);
+  if (s && o.labels_frame < 0) s = Status::error("--labels-frame: must be >= 0");
   if (const auto* radii = string_option(p, "--radii"); s && radii)
     s = parse_radii(*radii, "--radii", o.radii_m);
   if (const auto* dir = string_option(p, "--out"); dir) o.out_dir = *dir;

@@ -33,8 +33,9 @@ int ping_pong(double position, int span) {
 
 }  // namespace
 
-WaterTexture::WaterTexture(int width_px, int height_px, uint64_t seed, double amplitude, double feature_px)
-    : width_px_(width_px), height_px_(height_px), amplitude_(amplitude) {
+WaterTexture::WaterTexture(int width_px, int height_px, uint64_t seed, double amplitude, double feature_px,
+                           const cv::Scalar& base_bgr)
+    : width_px_(width_px), height_px_(height_px), amplitude_(amplitude), base_(base_bgr) {
   margin_px_ = std::max(16, std::min(width_px, height_px) / 8);
   cv::RNG rng(seed ? seed : 1);
   layer_a_ = smooth_noise(rng, width_px + 2 * margin_px_, height_px + 2 * margin_px_, feature_px);
@@ -52,7 +53,7 @@ void WaterTexture::paint(cv::Mat& frame_bgr, double t_s) const {
   cv::cvtColor(mixed, mixed_bgr, cv::COLOR_GRAY2BGR);
   // value 128 -> base colour; 0 / 255 -> base -/+ amplitude.
   const double gain = amplitude_ / 128.0;
-  const cv::Scalar base = base_bgr();
+  const cv::Scalar base = base_;
   mixed_bgr.convertTo(frame_bgr, CV_8UC3, gain, 0.0);
   const double shift = -128.0 * gain;
   cv::add(frame_bgr, cv::Scalar(base[0] + shift, base[1] + shift, base[2] + shift), frame_bgr);
