@@ -263,6 +263,21 @@ TEST_F(CoverageAnalyzerTest, WritesOutputs) {
   EXPECT_NE(table.find("r=1.5m"), std::string::npos);
 }
 
+// Tests that --annotate, like --out, makes the directory it writes into.
+TEST_F(CoverageAnalyzerTest, AnnotateMakesItsDirectory) {
+  RenderOptions r;
+  r.noise = NoiseLevel::kNone;
+  render(r, "annotate.avi");
+  AnalyzeOptions o = options();
+  o.max_frames = 5;
+  std::filesystem::remove_all(dir + "/new");
+  o.annotated_video = dir + "/new/sub/annotated.avi";
+  CoverageAnalysis a;
+  const Status s = analyze_video(video, o, a);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_GT(std::filesystem::file_size(o.annotated_video), 0u);
+}
+
 // Tests that a missing video is one clear error naming the file.
 TEST_F(CoverageAnalyzerTest, MissingVideoIsClearError) {
   AnalyzeOptions o;

@@ -247,6 +247,10 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
         const int fourcc =
             mp4 ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
         const double fps = capture.get(cv::CAP_PROP_FPS) > 0 ? capture.get(cv::CAP_PROP_FPS) : 10.0;
+        // Like --out, --annotate makes its directory.
+        const auto parent = std::filesystem::path(options.annotated_video).parent_path();
+        std::error_code ec;
+        if (!parent.empty()) std::filesystem::create_directories(parent, ec);
         annotated.emplace(options.annotated_video, cv::CAP_FFMPEG, fourcc, fps, frame.size(), true);
         if (!annotated->isOpened())
           return Status::error("--annotate: cannot write " + options.annotated_video);
