@@ -4,8 +4,9 @@ serves; the VM sees it as /dev/hvc0). Speaks docs/HARDWARE.md's protocol: reads 
 {"m0":{"v":t},"s0":{"p":r}} lines, moves a simple boat with them (surge speed follows thrust * 2 m/s with a 1 s
 time constant, yaw rate = rudder * 1 rad/s, positive = counter-clockwise: the platypus.* defaults), and sends
 $GPRMC fixes (valid checksum), an imu heading and a battery report at 10 Hz, like the real board.
-Usage: lutra_emulator.py PORT LAT0 LON0 STATE_FILE   (runs until killed; STATE_FILE gets one line a second:
-"t_s x_m y_m heading_rad speed_mps thrust rudder commands" in the frame anchored at LAT0,LON0)."""
+Usage: lutra_emulator.py PORT LAT0 LON0 STATE_FILE [X0 Y0]   (runs until killed; STATE_FILE gets one line a
+second: "t_s x_m y_m heading_rad speed_mps thrust rudder commands" in the frame anchored at LAT0,LON0; the boat
+starts at X0,Y0 m east and north of it, default 0,0)."""
 import math
 import re
 import socket
@@ -41,7 +42,9 @@ def main():
         sys.exit("lutra_emulator: no chardev socket on 127.0.0.1:%d" % port)
     sock.setblocking(False)
     thrust = rudder = 0.0
-    x = y = heading = speed = 0.0
+    x = float(sys.argv[5]) if len(sys.argv) > 5 else 0.0
+    y = float(sys.argv[6]) if len(sys.argv) > 6 else 0.0
+    heading = speed = 0.0
     commands = 0
     pending = b""
     start = time.monotonic()
