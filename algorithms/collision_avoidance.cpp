@@ -171,7 +171,8 @@ SteerDecision CollisionAvoider::steer(double now_s, const Eigen::Vector2d& own_m
     return out;
   }
   out.detour = true;
-  out.target_m = own_m + params_.lead_m * Eigen::Vector2d(std::cos(best_rad), std::sin(best_rad));
+  const double lead = params_.lead_to_goal ? std::max(params_.lead_m, distance) : params_.lead_m;
+  out.target_m = own_m + lead * Eigen::Vector2d(std::cos(best_rad), std::sin(best_rad));
   last_ = Last{best_rad, now_s};
   return out;
 }

@@ -21,7 +21,9 @@
 ///     side to the other). A heading dead on the goal that is safe means no detour: the goal itself is
 ///     returned. If no heading is safe (already inside a disk, or hemmed in), the one with the largest worst
 ///     clearance is taken, which moves straight out of a disk the vehicle is in.
-/// The target returned for a detour lies `lead_m` along the chosen heading.
+/// The target returned for a detour lies `lead_m` along the chosen heading (with `lead_to_goal`, as far as
+/// the goal is if that is farther: guidance that slows down near its target then keeps on a detour the
+/// speed it would have on the straight way, instead of crawling towards a point always lead_m ahead).
 ///
 /// A boat cannot take a new heading at once: at rest facing away from its goal it comes about on a circle of
 /// a few metres, and a straight-line test misses what that circle sweeps (docs/PAPER.md, "Why the boat
@@ -53,6 +55,7 @@ struct CollisionAvoiderParams {
   double speed_mps = 1.0;       ///< own speed assumed along every candidate heading
   double horizon_s = 4.0;       ///< look this far ahead (or less, to the time the goal is reached)
   double lead_m = 3.0;          ///< a detour target lies this far along the chosen heading
+  bool lead_to_goal = false;    ///< ...or as far as the goal, if that is farther (file comment)
   int headings = 36;            ///< candidate headings around the circle (even, >= 4)
   double turn_cost = 0.5;       ///< cost per radian of changing the detour heading from the last tick's
   double memory_s = 1.0;        ///< the last heading counts for hysteresis only if chosen this recently

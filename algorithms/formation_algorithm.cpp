@@ -47,7 +47,7 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   a->kind_ = kind;
   if (Status s = check_known_args(args, {"vip", "photographer", "protectors", "buffer", "distance", "assign",
                                          "hysteresis", "predict_s", "detect_range", "detect_from", "idle",
-                                         "tolerance", "clearance", "turn_radius"});
+                                         "tolerance", "clearance", "turn_radius", "keep_speed"});
       !s.ok()) {
     return s;
   }
@@ -88,6 +88,11 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "clearance", 0.0, 100.0, a->clearance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "turn_radius", 0.0, 100.0, a->turn_radius_m_); !s.ok()) return s;
+  if (auto it = args.find("keep_speed"); it != args.end()) {
+    if (it->second != "0" && it->second != "1")
+      return Status::error("keep_speed: \"" + it->second + "\" must be 0 or 1");
+    a->keep_speed_ = it->second == "1";
+  }
   if (a->predict_s_ > 0) {
     TrackPredictorParams tp;
     tp.max_predict_s = kMaxPredictS;
@@ -115,8 +120,8 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
       settle_radii = {a->clearance_m_, 0.0};  // the VIP, the photographer
       settle_radii.resize(ids.size(), kSettleMateFraction * slot_m);
     }
-    a->traffic_ =
-        TrafficAvoidance(std::move(ids), std::move(radii), std::move(settle_radii), a->turn_radius_m_);
+    a->traffic_ = TrafficAvoidance(std::move(ids), std::move(radii), std::move(settle_radii),
+                                   a->turn_radius_m_, a->keep_speed_);
   }
   a->vip_view_ = FleetView({vip, photographer});
   a->protector_view_ = FleetView(a->protectors_);

@@ -4,21 +4,23 @@ namespace flotilla::algorithms {
 
 namespace {
 
-CollisionAvoider make_avoider(double turn_radius_m) {
+CollisionAvoider make_avoider(double turn_radius_m, bool lead_to_goal) {
   CollisionAvoiderParams params;
   params.turn_radius_m = turn_radius_m;
+  params.lead_to_goal = lead_to_goal;
   return CollisionAvoider(params);
 }
 
 }  // namespace
 
 TrafficAvoidance::TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m,
-                                   std::vector<double> settle_radii_m, double turn_radius_m)
+                                   std::vector<double> settle_radii_m, double turn_radius_m,
+                                   bool lead_to_goal)
     : view_(std::move(ids)),
       radii_m_(std::move(radii_m)),
       settle_radii_m_(std::move(settle_radii_m)),
       turning_(turn_radius_m > 0),
-      avoider_(make_avoider(turn_radius_m)) {
+      avoider_(make_avoider(turn_radius_m, lead_to_goal)) {
   radii_m_.resize(view_.size(), 0.0);
   settle_radii_m_.resize(view_.size(), 0.0);
 }

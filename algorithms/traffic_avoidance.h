@@ -24,9 +24,11 @@ class TrafficAvoidance {
   /// Avoids agents @p ids, agent i by @p radii_m[i] metres (a radius <= 0 ignores it), and by
   /// @p settle_radii_m[i] while settling into a goal (KeepOut::settle_radius_m; missing: 0, not then). A
   /// vehicle that turns on circles of @p turn_radius_m (> 0: a boat) is steered by the paths it can follow
-  /// (CollisionAvoiderParams::turn_radius_m), from its own pose.
+  /// (CollisionAvoiderParams::turn_radius_m), from its own pose. @p lead_to_goal: detour targets as far
+  /// ahead as the goal (CollisionAvoiderParams::lead_to_goal).
   TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m,
-                   std::vector<double> settle_radii_m = {}, double turn_radius_m = 0.0);
+                   std::vector<double> settle_radii_m = {}, double turn_radius_m = 0.0,
+                   bool lead_to_goal = false);
   /// Avoids nobody.
   TrafficAvoidance() : TrafficAvoidance({}, {}) {}
 

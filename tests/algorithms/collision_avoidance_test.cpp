@@ -41,6 +41,27 @@ TEST(CollisionAvoider, ObstacleDeadAheadIsPassedToStarboard) {
   EXPECT_NEAR((d.target_m - own).norm(), CollisionAvoiderParams{}.lead_m, 1e-9);
 }
 
+// Tests that lead_to_goal puts a detour's target as far along the chosen heading as the goal is, on the same
+// heading as without it, and never nearer than lead_m.
+TEST(CollisionAvoider, LeadToGoalPutsTheDetourTargetAsFarAsTheGoal) {
+  CollisionAvoiderParams far_params;
+  far_params.lead_to_goal = true;
+  const Eigen::Vector2d own(0.0, 0.0), obstacle(3.0, 0.0);
+  const std::vector<KeepOut> others = {{obstacle, 1.5, {0.0, 0.0}}};
+  CollisionAvoider plain, far(far_params);
+  const SteerDecision near_d = plain.steer(0.0, own, {10.0, 0.0}, others);
+  const SteerDecision far_d = far.steer(0.0, own, {10.0, 0.0}, others);
+  ASSERT_TRUE(far_d.detour);
+  EXPECT_NEAR(far_d.heading_rad, near_d.heading_rad, 1e-12);
+  EXPECT_NEAR((far_d.target_m - own).norm(), 10.0, 1e-9);
+  EXPECT_GE(ray_miss(own, far_d.target_m, obstacle), 1.5 - 1e-9);
+  // A goal nearer than lead_m: the detour target stays lead_m ahead.
+  CollisionAvoider near_goal(far_params);
+  const SteerDecision short_d = near_goal.steer(0.0, own, {2.5, 0.0}, {{{1.5, 0.0}, 1.0, {0.0, 0.0}}});
+  ASSERT_TRUE(short_d.detour);
+  EXPECT_NEAR((short_d.target_m - own).norm(), CollisionAvoiderParams{}.lead_m, 1e-9);
+}
+
 // Tests that a goal the obstacle is sitting on is pulled onto the keep-out rim, on the goal's side.
 TEST(CollisionAvoider, GoalInsideAKeepOutMovesToItsRim) {
   CollisionAvoider avoider;

@@ -78,6 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", with(formation_args(), "detect_from", "any"), "detect_from"},
                       BadArgsCase{"line", with(formation_args(), "idle", "wander"), "idle"},
                       BadArgsCase{"line", with(formation_args(), "turn_radius", "-1"), "turn_radius"},
+                      BadArgsCase{"line", with(formation_args(), "keep_speed", "yes"), "keep_speed"},
                       BadArgsCase{"line", with(formation_args(), "hysteresis", "-1"), "hysteresis"},
                       BadArgsCase{"line", formation_args("p0,p1,p0"), "protectors"},
                       BadArgsCase{"line", formation_args("p0,vip"), "protectors"},
@@ -211,6 +212,23 @@ TEST(FormationAlgorithm, SteersAroundTheVipToASlotAcrossIt) {
   const Eigen::Vector2d to_vip = kVip - start;
   EXPECT_GE(std::abs(dir.x() * to_vip.y() - dir.y() * to_vip.x()), 1.5);
   EXPECT_GT(dir.x(), 0.0);  // still making way towards the slot
+}
+
+// Tests keep_speed=1: the detour round the VIP takes the same heading, with its target as far ahead as the
+// slot instead of 3 m, so that guidance slowing down near its target does not crawl round the VIP.
+TEST(FormationAlgorithm, KeepSpeedPutsTheDetourTargetAsFarAsTheSlot) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", kPhotographer);
+  const Eigen::Vector2d start(-3.0, 0.2);  // slot 0 is at (10, 0), the VIP in the way
+  Protector plain{"p0", RecordingPlatform({start.x(), start.y(), 0.0}), make("line", formation_args("p0"))};
+  Protector keeping{"p0", RecordingPlatform({start.x(), start.y(), 0.0}),
+                    make("line", with(formation_args("p0"), "keep_speed", "1"))};
+  const Eigen::Vector2d near_target = tick(kb, plain);
+  const Eigen::Vector2d far_target = tick(kb, keeping);
+  EXPECT_NEAR((near_target - start).norm(), 3.0, 1e-9);
+  EXPECT_NEAR((far_target - start).norm(), (Eigen::Vector2d(10.0, 0.0) - start).norm(), 1e-9);
+  EXPECT_LT(((far_target - start).normalized() - (near_target - start).normalized()).norm(), 1e-9);
 }
 
 // Tests that predictive aiming moves slot 0 toward where the photographer will be.
