@@ -88,11 +88,7 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "clearance", 0.0, 100.0, a->clearance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "turn_radius", 0.0, 100.0, a->turn_radius_m_); !s.ok()) return s;
-  if (auto it = args.find("keep_speed"); it != args.end()) {
-    if (it->second != "0" && it->second != "1")
-      return Status::error("keep_speed: \"" + it->second + "\" must be 0 or 1");
-    a->keep_speed_ = it->second == "1";
-  }
+  if (Status s = read_bool(args, "keep_speed", a->keep_speed_); !s.ok()) return s;
   if (a->predict_s_ > 0) {
     TrackPredictorParams tp;
     tp.max_predict_s = kMaxPredictS;

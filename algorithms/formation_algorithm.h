@@ -25,9 +25,9 @@
 ///                     collision_avoidance.h, on the last known positions); 0 turns avoidance off
 ///   turn_radius=0     m, [0, 100]: the radius this vehicle turns on (a boat: about 2.5); > 0 makes the
 ///                     avoidance test the turns it can make from its heading instead of straight lines
-///   keep_speed=0      0 or 1: 1 puts a detour's target as far ahead as the slot is (at least 3 m), so a
-///                     boat whose guidance slows down near its target keeps on a detour the speed it would
-///                     have going straight (CollisionAvoiderParams::lead_to_goal)
+///   keep_speed=0      0/1 (false/true): 1 puts a detour's target as far ahead as the slot is (at least
+///                     3 m), so a boat whose guidance slows down near its target keeps on a detour the
+///                     speed it would have going straight (CollisionAvoiderParams::lead_to_goal)
 ///
 /// Each tick: read the VIP's, the photographer's and the protectors' positions from the KB (this agent's own
 /// from platform.pose()), compute the slots, choose this agent's slot, move_to it (keeping the altitude the
