@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -388,6 +389,52 @@ TEST(CampaignE2e, ImportanceSamplingWeighsTrialsDrawnFromAFittedProposal) {
           &log),
       2);
   EXPECT_NE(log.find("--sprt"), std::string::npos) << log;
+}
+
+// Tests --ce-mixture: the cross-entropy stage draws the scenario's two normal inputs jointly from a
+// Gaussian mixture, writes it as a joint block, and `flotilla sil --proposal` re-runs a row with its weight
+// and digest; the flag is refused where it means nothing.
+TEST(CampaignE2e, ImportanceSamplingWithAJointMixtureOverTheNormalInputs) {
+  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/rare/guard-offset.conf";
+  const std::string dir = temp_dir("is-mixture");
+  std::string log;
+  ASSERT_EQ(
+      run({"verify", scenario, "--out", dir, "--method", "importance", "--ce-mixture", "2", "--ce-samples",
+           "60", "--ce-iterations", "3", "--trials", "60", "--jobs", "2", "--seed", "4"},
+          &log),
+      0)
+      << log;
+  std::ifstream f(dir + "/proposal.txt");
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("joint.inputs = guard_y, photo_y\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("joint.1.covariance = "), std::string::npos) << text;
+  EXPECT_EQ(text.find("input.guard_y"), std::string::npos) << text;
+  TrialTable t;
+  ASSERT_TRUE(read_trials_csv(dir + "/trials.csv", t).ok());
+  ASSERT_EQ(t.rows.size(), 60u);
+  const TrialRecord& row = t.rows.back();
+  ASSERT_EQ(run({"sil", scenario, "--trial", std::to_string(row.trial), "--seed", "4", "--proposal",
+                 dir + "/proposal.txt", "--out", temp_dir("is-mixture-sil")},
+                &log),
+            0)
+      << log;
+  char weight[64];
+  std::snprintf(weight, sizeof weight, "weight=%.17g\n", row.weight);
+  EXPECT_NE(log.find(weight), std::string::npos) << log;
+  EXPECT_NE(log.find("digest=" + row.digest), std::string::npos) << log;
+
+  EXPECT_EQ(run({"verify", scenario, "--out", temp_dir("is-mixture-bad"), "--ce-mixture", "2"}, &log), 2);
+  EXPECT_NE(log.find("--ce-mixture need --method importance"), std::string::npos) << log;
+  EXPECT_EQ(run({"verify", scenario, "--out", temp_dir("is-mixture-bad"), "--method", "importance",
+                 "--ce-mixture", "2", "--proposal", dir + "/proposal.txt"},
+                &log),
+            2);
+  EXPECT_NE(log.find("--ce-mixture shapes"), std::string::npos) << log;
+  EXPECT_EQ(run({"verify", scenario, "--out", temp_dir("is-mixture-bad"), "--method", "importance",
+                 "--ce-mixture", "0"},
+                &log),
+            2);
+  EXPECT_NE(log.find("--ce-mixture: 0 must be between 1 and 8"), std::string::npos) << log;
 }
 
 // Tests that usage errors exit 2 with a message naming the flag.

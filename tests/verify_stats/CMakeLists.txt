@@ -4,6 +4,7 @@ flotilla_add_test(verify_stats_test
     counter_rng_test.cpp
     cross_validation_test.cpp
     design_matrix_test.cpp
+    gaussian_mixture_test.cpp
     importance_sampling_test.cpp
     input_spec_test.cpp
     intervals_test.cpp

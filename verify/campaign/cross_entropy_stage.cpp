@@ -56,6 +56,7 @@ Status run_cross_entropy(const Scenario& scenario, uint64_t seed, const CrossEnt
   if (ec) return Status::error(ce_dir + ": cannot create: " + ec.message());
 
   Proposal proposal = nominal_proposal(specs, options.lambda);
+  if (options.mixture_components > 0) proposal = with_joint_normals(specs, proposal);
   reached = false;
   for (unsigned k = 0; k < options.max_iterations && !reached; ++k) {
     TrialEnvironment e = env;
@@ -92,7 +93,8 @@ Status run_cross_entropy(const Scenario& scenario, uint64_t seed, const CrossEnt
                            " of " + std::to_string(rows.size()) + " trials were errors (see " + ce_dir +
                            "/trials)");
     }
-    const CeStep step = cross_entropy_step(specs, proposal, scored, options.rho, 1.0, options.smoothing);
+    const CeStep step = cross_entropy_step(specs, proposal, scored, options.rho, 1.0, options.smoothing,
+                                           std::max<size_t>(1, options.mixture_components));
     it.level = step.level;
     it.elite = step.elite;
     reached = step.reached;

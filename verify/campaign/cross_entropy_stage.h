@@ -24,6 +24,9 @@ struct CrossEntropyOptions {
   unsigned max_iterations = 8;  ///< iterations at most
   double smoothing = 0.7;       ///< weight of the new fit against the previous proposal
   double lambda = 0.1;          ///< weight of the scenario's own distribution in each input's mixture
+  /// 0: one independent proposal per input; K >= 1: the normal inputs drawn jointly from K Gaussians
+  /// (--ce-mixture K).
+  size_t mixture_components = 0;
 };
 
 /// What one iteration found.

@@ -38,8 +38,8 @@ constexpr const char* kVerifyUsage =
     "         [--confidence 0.95] [--rel-error 0.05] [--min-failures 10] [--max-trials N]\n"
     "         [--trials N | --epsilon E --delta D | --sprt THETA [--alpha A] [--beta B] [--indifference I]]\n"
     "         [--errors-as-failures] [--shard I/N] [--keep-trials] [--paced] [--flotillad PATH]\n"
-    "         [--method crude|importance [--proposal FILE | --ce-samples N --ce-rho R --ce-iterations K]\n"
-    "          [--ce-only]]\n"
+    "         [--method crude|importance [--proposal FILE | --ce-samples N --ce-rho R --ce-iterations K\n"
+    "          --ce-mixture K] [--ce-only]]\n"
     "Runs trial 0, 1, 2, ... of the scenario (inputs drawn from --seed), N at a time, until the stopping "
     "rule\n"
     "decides over the contiguous completed prefix. DIR/trials.csv gets one row per finished trial at once;\n"
@@ -48,7 +48,9 @@ constexpr const char* kVerifyUsage =
     "keeps the scenario's mission.time_scale.\n"
     "--method importance estimates rare failures by importance sampling: a cross-entropy stage fits a\n"
     "proposal over the scenario's inputs (DIR/ce, DIR/proposal.txt; --proposal FILE skips it, --ce-only\n"
-    "stops after it), then every trial is drawn from it and weighed by its likelihood ratio.\n"
+    "stops after it), then every trial is drawn from it and weighed by its likelihood ratio. --ce-mixture K\n"
+    "draws the normal inputs jointly from K Gaussians (a coupled or two-sided failure region; give\n"
+    "--ce-samples 1000 with it).\n"
     "Exit codes: 0 decided (or shard finished), 1 run-time failure, 2 usage or parameter error,\n"
     "3 interrupted, or --max-trials reached undecided.\n";
 
@@ -186,10 +188,10 @@ int choose_proposal(CampaignConfig& config, uint64_t seed, const std::string& ou
 // The options of `flotilla verify` that take a value; anything else starting with '-' is unknown (so that a
 // mistyped flag at the end is named as such, not as an option that "needs a value").
 const std::set<std::string, std::less<>> kVerifyValued = {
-    "--out",           "--set",    "--flotillad",  "--method",      "--proposal", "--ce-samples",
-    "--ce-iterations", "--ce-rho", "--shard",      "--jobs",        "--seed",     "--min-failures",
-    "--max-trials",    "--trials", "--confidence", "--rel-error",   "--epsilon",  "--delta",
-    "--sprt",          "--alpha",  "--beta",       "--indifference"};
+    "--out",           "--set",        "--flotillad",  "--method",     "--proposal",    "--ce-samples",
+    "--ce-iterations", "--ce-rho",     "--ce-mixture", "--shard",      "--jobs",        "--seed",
+    "--min-failures",  "--max-trials", "--trials",     "--confidence", "--rel-error",   "--epsilon",
+    "--delta",         "--sprt",       "--alpha",      "--beta",       "--indifference"};
 
 }  // namespace
 
@@ -199,7 +201,7 @@ int run_verify_command(const std::vector<std::string>& args) {
   RuleFlags flags;
   uint64_t seed = 1, jobs = 1;
   Shard shard;
-  bool keep = false, paced = false, ce_only = false;
+  bool keep = false, paced = false, ce_only = false, ce_mixture_given = false;
   std::string method = "crude", proposal_path;
   CrossEntropyOptions ce;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -263,6 +265,15 @@ int run_verify_command(const std::vector<std::string>& args) {
       } else {
         ce.max_iterations = static_cast<unsigned>(std::min<uint64_t>(u, 100));
       }
+    } else if (a == "--ce-mixture") {
+      if (!parse_u64(a, v, u)) return 2;
+      if (u < 1 || u > 8) {
+        std::fprintf(stderr, "flotilla verify: --ce-mixture: %llu must be between 1 and 8\n",
+                     static_cast<unsigned long long>(u));
+        return 2;
+      }
+      ce.mixture_components = u;
+      ce_mixture_given = true;
     } else if (a == "--ce-rho") {
       if (!parse_double(a, v, d)) return 2;
       if (!(d > 0 && d < 1)) {
@@ -309,8 +320,15 @@ int run_verify_command(const std::vector<std::string>& args) {
     return 2;
   }
   const bool importance = method == "importance";
-  if (!importance && (ce_only || !proposal_path.empty())) {
-    std::fputs("flotilla verify: --proposal and --ce-only need --method importance\n", stderr);
+  if (!importance && (ce_only || !proposal_path.empty() || ce_mixture_given)) {
+    std::fputs("flotilla verify: --proposal, --ce-only and --ce-mixture need --method importance\n", stderr);
+    return 2;
+  }
+  if (ce_mixture_given && !proposal_path.empty()) {
+    std::fputs(
+        "flotilla verify: --ce-mixture shapes the proposal the cross-entropy stage fits; --proposal "
+        "FILE gives one already\n",
+        stderr);
     return 2;
   }
   flags.importance = importance;

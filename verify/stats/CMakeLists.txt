@@ -6,6 +6,7 @@ add_library(flotilla_stats STATIC
   cross_entropy.cpp
   cross_validation.cpp
   design_matrix.cpp
+  gaussian_mixture.cpp
   importance_tally.cpp
   input_spec.cpp
   intervals.cpp

@@ -6,7 +6,8 @@
 namespace flotilla::verify {
 
 CeStep cross_entropy_step(const std::vector<InputSpec>& specs, const Proposal& current,
-                          const std::vector<CeScored>& samples, double rho, double target, double smoothing) {
+                          const std::vector<CeScored>& samples, double rho, double target, double smoothing,
+                          size_t mixture_components) {
   CeStep step;
   step.next = current;
   if (samples.empty()) return step;
@@ -23,7 +24,8 @@ CeStep cross_entropy_step(const std::vector<InputSpec>& specs, const Proposal& c
     if (s.score >= step.level) elite.push_back(CeSample{s.values, s.weight});
   }
   step.elite = elite.size();
-  step.next = fit_proposal(specs, current, elite, smoothing);
+  const JointFit joint = step.reached ? JointFit{mixture_components, true} : JointFit{1, false};
+  step.next = fit_proposal(specs, current, elite, smoothing, joint);
   return step;
 }
 

@@ -28,9 +28,13 @@ struct CeStep {
 };
 
 /// Runs one cross-entropy iteration. `rho` in (0, 1) is the elite fraction (0.1 is usual). With no samples
-/// the proposal is returned unchanged.
+/// the proposal is returned unchanged. A joint block (proposal.h) is refitted as one unweighted Gaussian
+/// below the target and as `mixture_components` Gaussians weighted by likelihood ratio once the level
+/// reaches it: an intermediate level only steers the sampling toward failure, and weighting a few dozen
+/// elite by f / g lets one of them carry the fit and collapse it (measured in docs/VERIFY.md), while the
+/// last fit, which sets the estimate's variance, is the cross-entropy (weighted) one.
 CeStep cross_entropy_step(const std::vector<InputSpec>& specs, const Proposal& current,
                           const std::vector<CeScored>& samples, double rho, double target,
-                          double smoothing = 0.7);
+                          double smoothing = 0.7, size_t mixture_components = 1);
 
 }  // namespace flotilla::verify

@@ -88,7 +88,66 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
+bool in_joint(const Proposal& p, size_t i) {
+  return std::binary_search(p.joint.inputs.begin(), p.joint.inputs.end(), i);
+}
+
+// f_J(x) / g_J(x) of the joint block, g_J = lambda f_J + (1 - lambda) h_J (1 without a block); NaN when a
+// value is not finite.
+double joint_ratio(const std::vector<InputSpec>& specs, const Proposal& p,
+                   const std::vector<InputValue>& values) {
+  if (p.joint.inputs.empty()) return 1.0;
+  std::vector<double> x;
+  double log_f = 0;
+  for (size_t i : p.joint.inputs) {
+    const double v = values[i].number;
+    if (!std::isfinite(v)) return std::nan("");
+    x.push_back(v);
+    log_f += log_normal_pdf(v, specs[i].a, specs[i].b);
+  }
+  const double log_h_over_f = gaussian_mixture_log_pdf(p.joint.mixture, x) - log_f;
+  return 1.0 / (p.lambda + (1 - p.lambda) * std::exp(std::min(log_h_over_f, 700.0)));
+}
+
+// Comma-separated numbers; false on an empty field or one that is not a finite number (named in `bad`).
+bool parse_numbers(const std::string& text, std::vector<double>& out, std::string& bad) {
+  std::stringstream body(text);
+  for (std::string field; std::getline(body, field, ',');) {
+    double v = 0;
+    if (!parse_number(trim(field), v)) {
+      bad = trim(field);
+      return false;
+    }
+    out.push_back(v);
+  }
+  return true;
+}
+
+std::string numbers_text(const std::vector<double>& v) {
+  std::string out;
+  for (size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + number_text(v[k]);
+  return out;
+}
+
 }  // namespace
+
+Proposal with_joint_normals(const std::vector<InputSpec>& specs, Proposal p) {
+  GaussianComponent nominal;
+  std::vector<size_t> inputs;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].kind == InputKind::kNormal) inputs.push_back(i);
+  }
+  if (inputs.empty()) return p;
+  const size_t d = inputs.size();
+  nominal.covariance.assign(d * d, 0.0);
+  for (size_t j = 0; j < d; ++j) {
+    nominal.mean.push_back(specs[inputs[j]].a);
+    nominal.covariance[j * d + j] = specs[inputs[j]].b * specs[inputs[j]].b;
+  }
+  p.joint.inputs = inputs;
+  p.joint.mixture = {nominal};
+  return p;
+}
 
 Proposal nominal_proposal(const std::vector<InputSpec>& specs, double lambda) {
   Proposal p;
@@ -134,6 +193,15 @@ Outcome<Proposal> check_proposal(const std::vector<InputSpec>& specs, const Prop
       if (std::fabs(sum - 1) > 1e-9) return O::failure(where + "probabilities sum to " + number_text(sum));
     }
   }
+  for (size_t j = 0; j < p.joint.inputs.size(); ++j) {
+    const size_t i = p.joint.inputs[j];
+    if (i >= specs.size() || specs[i].kind != InputKind::kNormal || (j > 0 && i <= p.joint.inputs[j - 1]))
+      return O::failure("joint.inputs: distinct normal inputs of the scenario, in its order");
+  }
+  if (!p.joint.inputs.empty() && !gaussian_mixture_valid(p.joint.mixture, p.joint.inputs.size()))
+    return O::failure(
+        "joint: each component needs a weight in (0, 1] (together 1), a finite mean per input and a "
+        "symmetric positive definite covariance");
   return O::success(p);
 }
 
@@ -141,11 +209,31 @@ WeightedDraw draw_from_proposal(const std::vector<InputSpec>& specs, const Propo
                                 std::uint64_t trial) {
   WeightedDraw out;
   out.weight = 1.0;
+  // The joint block first: the nominal component (each input's own draw) or a draw of h_J.
+  std::vector<InputValue> joint(specs.size());
+  if (!p.joint.inputs.empty()) {
+    const auto first = static_cast<std::uint32_t>(p.joint.inputs[0]);
+    if (p.lambda >= 1 || rng.uniform01(trial, kMixtureDraw + first) < p.lambda) {
+      for (size_t i : p.joint.inputs)
+        joint[i] = draw_input(specs[i], rng, trial, static_cast<std::uint32_t>(i));
+    } else {
+      std::vector<double> normals;
+      for (size_t i : p.joint.inputs)
+        normals.push_back(normal_quantile(rng.uniform01(trial, static_cast<std::uint32_t>(i))));
+      const std::vector<double> x =
+          gaussian_mixture_draw(p.joint.mixture, rng.uniform01(trial, kJointComponentDraw), normals);
+      for (size_t j = 0; j < x.size(); ++j) joint[p.joint.inputs[j]].number = x[j];
+    }
+  }
   for (size_t i = 0; i < specs.size(); ++i) {
     const InputSpec& s = specs[i];
     const MarginalProposal& m = p.marginals[i];
     const auto index = static_cast<std::uint32_t>(i);
     InputValue v;
+    if (in_joint(p, i)) {
+      out.values.push_back(joint[i]);
+      continue;
+    }
     if (p.lambda >= 1 || rng.uniform01(trial, kMixtureDraw + index) < p.lambda) {
       v = draw_input(s, rng, trial, index);  // the nominal component: exactly the scenario's own draw
     } else {
@@ -178,20 +266,22 @@ WeightedDraw draw_from_proposal(const std::vector<InputSpec>& specs, const Propo
     out.weight *= marginal_ratio(s, m, p.lambda, v);
     out.values.push_back(std::move(v));
   }
+  out.weight *= joint_ratio(specs, p, out.values);
   return out;
 }
 
 double likelihood_ratio(const std::vector<InputSpec>& specs, const Proposal& p,
                         const std::vector<InputValue>& values) {
   if (values.size() != specs.size()) return std::nan("");
-  double w = 1.0;
-  for (size_t i = 0; i < specs.size(); ++i)
-    w *= marginal_ratio(specs[i], p.marginals[i], p.lambda, values[i]);
+  double w = joint_ratio(specs, p, values);
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (!in_joint(p, i)) w *= marginal_ratio(specs[i], p.marginals[i], p.lambda, values[i]);
+  }
   return w;
 }
 
 Proposal fit_proposal(const std::vector<InputSpec>& specs, const Proposal& previous,
-                      const std::vector<CeSample>& elite, double smoothing) {
+                      const std::vector<CeSample>& elite, double smoothing, JointFit joint) {
   Proposal next = previous;
   double total = 0;
   for (const CeSample& e : elite) total += e.weight;
@@ -200,6 +290,7 @@ Proposal fit_proposal(const std::vector<InputSpec>& specs, const Proposal& previ
   for (size_t i = 0; i < specs.size(); ++i) {
     const InputSpec& s = specs[i];
     MarginalProposal& m = next.marginals[i];
+    if (in_joint(next, i)) continue;
     if (discrete(s)) {
       std::vector<double> q(value_count(s), 0.0);
       for (const CeSample& e : elite) {
@@ -231,13 +322,42 @@ Proposal fit_proposal(const std::vector<InputSpec>& specs, const Proposal& previ
       m.beta = blend(std::max(0.2, (1 - mean) * k), m.beta);
     }
   }
+  if (!next.joint.inputs.empty()) {
+    std::vector<std::vector<double>> points;
+    std::vector<double> weights, floor;
+    for (size_t i : next.joint.inputs) floor.push_back(std::pow(1e-3 * specs[i].b, 2));
+    for (const CeSample& e : elite) {
+      std::vector<double> x;
+      for (size_t i : next.joint.inputs) x.push_back(e.values[i].number);
+      points.push_back(std::move(x));
+      weights.push_back(joint.weighted ? e.weight : 1.0);
+    }
+    const std::set<std::vector<double>> distinct(points.begin(), points.end());
+    if (distinct.size() >= 2) {
+      GaussianMixture fitted = fit_gaussian_mixture(points, weights, joint.components, floor);
+      if (gaussian_mixture_valid(fitted, floor.size())) next.joint.mixture = std::move(fitted);
+    }
+  }
   return next;
 }
 
 std::string format_proposal(const std::vector<InputSpec>& specs, const Proposal& p) {
   std::ostringstream o;
   o << "lambda = " << number_text(p.lambda) << "\n";
+  if (!p.joint.inputs.empty()) {
+    o << "joint.inputs = ";
+    for (size_t j = 0; j < p.joint.inputs.size(); ++j) o << (j ? ", " : "") << specs[p.joint.inputs[j]].name;
+    o << "\n";
+    for (size_t k = 0; k < p.joint.mixture.size(); ++k) {
+      const GaussianComponent& c = p.joint.mixture[k];
+      const std::string key = "joint." + std::to_string(k + 1);
+      o << key << ".weight = " << number_text(c.weight) << "\n"
+        << key << ".mean = " << numbers_text(c.mean) << "\n"
+        << key << ".covariance = " << numbers_text(c.covariance) << "\n";
+    }
+  }
   for (size_t i = 0; i < specs.size(); ++i) {
+    if (in_joint(p, i)) continue;
     const MarginalProposal& m = p.marginals[i];
     o << "input." << specs[i].name << " = ";
     if (specs[i].kind == InputKind::kUniform) {
@@ -262,6 +382,7 @@ Outcome<Proposal> parse_proposal(const std::vector<InputSpec>& specs, const std:
   std::map<std::string, size_t> index;
   for (size_t i = 0; i < specs.size(); ++i) index[specs[i].name] = i;
   std::set<std::string> seen;
+  std::map<size_t, GaussianComponent> components;  // joint.K, by K
   std::istringstream in(text);
   std::string line;
   for (size_t n = 1; std::getline(in, line); ++n) {
@@ -274,6 +395,47 @@ Outcome<Proposal> parse_proposal(const std::vector<InputSpec>& specs, const std:
     if (!seen.insert(key).second) return O::failure(at + key + ": given twice");
     if (key == "lambda") {
       if (!parse_number(value, p.lambda)) return O::failure(at + "lambda: \"" + value + "\" is not a number");
+      continue;
+    }
+    if (key == "joint.inputs") {
+      std::stringstream names(value);
+      for (std::string name; std::getline(names, name, ',');) {
+        name = trim(name);
+        const auto it = index.find(name);
+        if (it == index.end())
+          return O::failure(at + key + ": \"" + name + "\" is not an input of the scenario");
+        if (specs[it->second].kind != InputKind::kNormal)
+          return O::failure(at + key + ": " + name + " is not a normal input");
+        if (!p.joint.inputs.empty() && it->second <= p.joint.inputs.back())
+          return O::failure(at + key + ": list distinct inputs in the scenario's order");
+        p.joint.inputs.push_back(it->second);
+      }
+      if (p.joint.inputs.empty()) return O::failure(at + key + ": no inputs");
+      continue;
+    }
+    if (key.rfind("joint.", 0) == 0) {
+      const std::string rest = key.substr(6);
+      const size_t dot = rest.find('.');
+      const std::string number = rest.substr(0, dot),
+                        field = dot == std::string::npos ? "" : rest.substr(dot + 1);
+      size_t k = 0;
+      const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), k);
+      if (number.empty() || error != std::errc() || end != number.data() + number.size() || k < 1 || k > 64 ||
+          (field != "weight" && field != "mean" && field != "covariance"))
+        return O::failure(at + key + ": expected joint.inputs or joint.K.weight|mean|covariance, K = 1..64");
+      std::vector<double> numbers;
+      std::string bad;
+      if (!parse_numbers(value, numbers, bad))
+        return O::failure(at + key + ": \"" + bad + "\" is not a number");
+      GaussianComponent& c = components[k];
+      if (field == "weight") {
+        if (numbers.size() != 1) return O::failure(at + key + ": takes one number");
+        c.weight = numbers[0];
+      } else if (field == "mean") {
+        c.mean = numbers;
+      } else {
+        c.covariance = numbers;
+      }
       continue;
     }
     auto it = key.rfind("input.", 0) == 0 ? index.find(key.substr(6)) : index.end();
@@ -309,8 +471,31 @@ Outcome<Proposal> parse_proposal(const std::vector<InputSpec>& specs, const std:
       m.sd = args[1];
     }
   }
-  for (const InputSpec& s : specs) {
-    if (!seen.count("input." + s.name)) return O::failure(where + ": input." + s.name + " missing");
+  if (!components.empty() && p.joint.inputs.empty())
+    return O::failure(where + ": joint.K lines without joint.inputs");
+  const size_t d = p.joint.inputs.size();
+  if (d > 0 && components.empty())
+    return O::failure(where + ": joint.inputs without its components (joint.1.weight, .mean, .covariance)");
+  size_t expected = 1;
+  for (const auto& [k, c] : components) {
+    const std::string key = "joint." + std::to_string(k);
+    if (k != expected++)
+      return O::failure(where + ": " + key + ": components are numbered 1, 2, ... without gaps");
+    if (!seen.count(key + ".weight") || !seen.count(key + ".mean") || !seen.count(key + ".covariance"))
+      return O::failure(where + ": " + key + ": needs .weight, .mean and .covariance");
+    if (c.mean.size() != d)
+      return O::failure(where + ": " + key + ".mean: " + std::to_string(c.mean.size()) + " numbers for " +
+                        std::to_string(d) + " inputs");
+    if (c.covariance.size() != d * d)
+      return O::failure(where + ": " + key + ".covariance: " + std::to_string(c.covariance.size()) +
+                        " numbers; " + std::to_string(d) + " inputs need " + std::to_string(d * d));
+    p.joint.mixture.push_back(c);
+  }
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const std::string key = "input." + specs[i].name;
+    const bool joint = std::find(p.joint.inputs.begin(), p.joint.inputs.end(), i) != p.joint.inputs.end();
+    if (joint && seen.count(key)) return O::failure(where + ": " + key + ": also in joint.inputs");
+    if (!joint && !seen.count(key)) return O::failure(where + ": " + key + " missing");
   }
   auto checked = check_proposal(specs, p);
   if (!checked.ok()) return O::failure(where + ": " + checked.error());

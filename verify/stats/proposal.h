@@ -6,6 +6,9 @@
 // "Weighted average importance sampling and defensive mixture distributions", 1995), so that its likelihood
 // ratio f_i / g_i never exceeds 1 / lambda. h_i is a scaled Beta for uniform(a,b), a normal for
 // normal(mu,sigma), and a categorical over the values for int(a,b) and choice(...).
+// Optionally (`--ce-mixture K`) the normal inputs are drawn jointly instead, from a Gaussian mixture h_J
+// with one defensive mixture for the block, g_J = lambda f_J + (1 - lambda) h_J: it follows a coupling of
+// inputs and a failure region on both sides of their nominal values, which one normal per input cannot.
 // Everything else random in a trial (wind, sensor noise, gossip faults) keeps its nominal distribution, so
 // the weighted failure indicator f(x)/g(x) 1{fail} is an unbiased estimate of the failure probability.
 
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "verify/stats/counter_rng.h"
+#include "verify/stats/gaussian_mixture.h"
 #include "verify/stats/input_spec.h"
 #include "verify/stats/outcome.h"
 
@@ -26,10 +30,17 @@ struct MarginalProposal {
   std::vector<double> probabilities;  ///< int and choice inputs: one per value, in value order
 };
 
+/// Normal inputs drawn jointly: the tilted part h_J of their block's proposal.
+struct JointProposal {
+  std::vector<size_t> inputs;  ///< indices of normal input specs, ascending; empty: no joint block
+  GaussianMixture mixture;     ///< over those inputs, in their own units
+};
+
 /// A proposal for every input of a scenario, in scenario order.
 struct Proposal {
   double lambda = 0.1;                      ///< weight of the nominal density in each mixture, (0, 1]
-  std::vector<MarginalProposal> marginals;  ///< one per input spec
+  std::vector<MarginalProposal> marginals;  ///< one per input spec (a joint input's is unused)
+  JointProposal joint;
 };
 
 /// One trial's inputs drawn from a proposal, and their likelihood ratio f(x) / g(x).
@@ -40,6 +51,10 @@ struct WeightedDraw {
 
 /// The nominal proposal (every h_i = f_i): weights are all 1.
 Proposal nominal_proposal(const std::vector<InputSpec>& specs, double lambda = 0.1);
+
+/// `p` with every normal input of `specs` moved into one joint block, h_J = their nominal densities (one
+/// Gaussian, diagonal). Unchanged when the scenario has no normal input.
+Proposal with_joint_normals(const std::vector<InputSpec>& specs, Proposal p);
 
 /// Checks a proposal against the specs (one marginal each, parameters finite and positive, probabilities
 /// summing to 1 with one per value, lambda in (0, 1]). The message names the input.
@@ -56,8 +71,11 @@ WeightedDraw draw_from_proposal(const std::vector<InputSpec>& specs, const Propo
 double likelihood_ratio(const std::vector<InputSpec>& specs, const Proposal& proposal,
                         const std::vector<InputValue>& values);
 
-/// Draw index offset of the mixture-component choice of input i (far from the inputs' own indices).
+/// Draw index offset of the mixture-component choice of input i (far from the inputs' own indices). A joint
+/// block makes its choice with the draw of its first input.
 inline constexpr std::uint32_t kMixtureDraw = 0x10000;
+/// Draw index of a joint block's choice of Gaussian component.
+inline constexpr std::uint32_t kJointComponentDraw = 0x20000;
 
 /// One sample of a cross-entropy iteration: its inputs and likelihood ratio under the proposal it was
 /// drawn from.
@@ -66,16 +84,28 @@ struct CeSample {
   double weight = 1.0;
 };
 
+/// How fit_proposal() refits a joint block: `components` Gaussians (fit_gaussian_mixture()), with the elite's
+/// likelihood ratios as weights, or unweighted.
+struct JointFit {
+  size_t components = 1;
+  bool weighted = true;
+};
+
 /// The cross-entropy update: the weighted maximum-likelihood fit of each h_i to the `elite` samples
 /// (weights = their likelihood ratios), by weighted moments for the Beta, weighted mean and standard
 /// deviation for the normal, weighted frequencies for the categoricals; then smoothed,
 /// v = smoothing * fitted + (1 - smoothing) * previous, so no value's probability collapses to 0. Inputs with
-/// fewer than 2 distinct elite values keep their previous h_i.
+/// fewer than 2 distinct elite values keep their previous h_i. A joint block is refitted as `joint` says,
+/// without smoothing (components of two fits do not correspond); with fewer than 2 distinct elite points it
+/// keeps its previous h_J.
 Proposal fit_proposal(const std::vector<InputSpec>& specs, const Proposal& previous,
-                      const std::vector<CeSample>& elite, double smoothing = 0.7);
+                      const std::vector<CeSample>& elite, double smoothing = 0.7, JointFit joint = {});
 
 /// The proposal as text, one `input.NAME = ...` line per input (beta(a, b) | normal(m, s) |
-/// categorical(p1, ..., pk)) plus `lambda = L`, with every number to 17 significant digits.
+/// categorical(p1, ..., pk)) plus `lambda = L`, with every number to 17 significant digits. A joint block is
+/// `joint.inputs = NAME, NAME, ...` and, per component K = 1, 2, ..., `joint.K.weight = W`,
+/// `joint.K.mean = M1, M2, ...` and `joint.K.covariance = C11, C12, ...` (row-major), instead of its inputs'
+/// `input.NAME` lines.
 std::string format_proposal(const std::vector<InputSpec>& specs, const Proposal& proposal);
 
 /// Parses format_proposal()'s text; `where` names the file in messages ("FILE:LINE: ...").
