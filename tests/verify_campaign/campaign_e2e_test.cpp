@@ -435,6 +435,11 @@ TEST(CampaignE2e, ImportanceSamplingWithAJointMixtureOverTheNormalInputs) {
                 &log),
             2);
   EXPECT_NE(log.find("--ce-mixture: 0 must be between 1 and 8"), std::string::npos) << log;
+  EXPECT_EQ(run({"verify", kScenario, "--out", temp_dir("is-mixture-bad"), "--method", "importance",
+                 "--ce-mixture", "2"},
+                &log),
+            2);
+  EXPECT_NE(log.find("no normal(mu, sigma) input"), std::string::npos) << log;
 }
 
 // Tests that usage errors exit 2 with a message naming the flag.

@@ -56,7 +56,11 @@ Status run_cross_entropy(const Scenario& scenario, uint64_t seed, const CrossEnt
   if (ec) return Status::error(ce_dir + ": cannot create: " + ec.message());
 
   Proposal proposal = nominal_proposal(specs, options.lambda);
-  if (options.mixture_components > 0) proposal = with_joint_normals(specs, proposal);
+  if (options.mixture_components > 0) {
+    proposal = with_joint_normals(specs, proposal);
+    if (proposal.joint.inputs.empty())
+      return Status::error("--ce-mixture: the scenario has no normal(mu, sigma) input to draw jointly");
+  }
   reached = false;
   for (unsigned k = 0; k < options.max_iterations && !reached; ++k) {
     TrialEnvironment e = env;

@@ -48,8 +48,8 @@ inline uint64_t cross_entropy_trial(unsigned k, uint64_t j) {
 /// DIR/ce/iteration-K.csv, trials.csv format) and writes the fitted proposal to DIR/proposal.txt.
 /// `jobs` trials run at once; `report` is called after each iteration. When the iterations run out before
 /// the level reaches 1 the last proposal is still returned (the estimate stays unbiased; `reached` says
-/// so). Fails if the scenario has no random inputs, on a launcher problem, when more than half of an
-/// iteration's trials are errors, or when `interrupt` is set.
+/// so). Fails if the scenario has no random inputs (or, with `mixture_components`, no normal input), on a
+/// launcher problem, when more than half of an iteration's trials are errors, or when `interrupt` is set.
 [[nodiscard]] Status run_cross_entropy(const Scenario& scenario, uint64_t seed,
                                        const CrossEntropyOptions& options, const std::string& dir,
                                        const TrialEnvironment& env, unsigned jobs,

@@ -151,6 +151,12 @@ int choose_proposal(CampaignConfig& config, uint64_t seed, const std::string& ou
           stderr);
       return 2;
     }
+    if (ce.mixture_components > 0 && with_joint_normals(specs, Proposal{}).joint.inputs.empty()) {
+      std::fputs(
+          "flotilla verify: --ce-mixture: the scenario has no normal(mu, sigma) input to draw jointly\n",
+          stderr);
+      return 2;
+    }
     TrialEnvironment env;
     env.flotillad = flotillad;
     bool reached = false;
