@@ -3,6 +3,7 @@ flotilla_add_test(verify_video_test
     boat_segmenter_test.cpp
     coverage_analyzer_test.cpp
     geometry_test.cpp
+    hull_length_test.cpp
     identity_tracker_test.cpp
     marker_palette_test.cpp
     marker_tracking_test.cpp

@@ -14,6 +14,7 @@ add_library(flotilla_video STATIC
   annotation.cpp
   boat_segmenter.cpp
   hull_appearance.cpp
+  hull_length.cpp
   water_model.cpp
   coverage_analyzer.cpp
   identity_tracker.cpp

@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "verify/video/hull_length.h"
+
 namespace flotilla::video {
 namespace {
 
@@ -30,6 +32,52 @@ void fill_holes(cv::Mat& mask) {
   std::vector<std::vector<cv::Point>> outlines;
   cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   cv::drawContours(mask, outlines, -1, cv::Scalar(255), cv::FILLED);
+}
+
+constexpr int kRegrowPx = 2;  // the opened region is grown back this far into the pixels the rule took
+constexpr int kMarginPx = kRegrowPx + 2;
+
+/// The sub-pixel length (hull_length.h) of component `label` of `labels` (window coordinates, bounding box
+/// `local`): the component regrown into `raw` (the rule's mask before the opening), the cover of its
+/// dominant hull colour read on the frame over `water` (window-sized).
+double component_length_px(const cv::Mat& frame, const cv::Rect& window, const cv::Mat& water,
+                           const cv::Mat& raw, const cv::Mat& labels, int label, const cv::Rect& local,
+                           const PixelRule& rule) {
+  const cv::Rect box(local.x - kMarginPx, local.y - kMarginPx, local.width + 2 * kMarginPx,
+                     local.height + 2 * kMarginPx);
+  if ((box & cv::Rect(0, 0, window.width, window.height)) != box) return 0.0;  // too near the window's edge
+  cv::Mat region = (labels(box) == label);
+  const cv::Mat raw_box = raw(box);
+  cv::Mat grown;
+  for (int i = 0; i < kRegrowPx; ++i) {
+    cv::dilate(region, grown, cv::Mat());
+    cv::bitwise_and(grown, raw_box, grown);
+    cv::bitwise_or(region, grown, region);
+  }
+  // The blob's hull colour: the one most of its outline's pixels lie nearest.
+  cv::Mat inner;
+  cv::erode(region, inner, cv::Mat());
+  std::vector<int> votes(static_cast<size_t>(std::max(1, rule.colour_count())), 0);
+  for (int y = 0; y < box.height; ++y) {
+    const uint8_t* r = region.ptr<uint8_t>(y);
+    const uint8_t* in = inner.ptr<uint8_t>(y);
+    const uint8_t* f = frame.ptr<uint8_t>(window.y + box.y + y) + 3 * (window.x + box.x);
+    const uint8_t* w = water.ptr<uint8_t>(box.y + y) + 3 * box.x;
+    for (int x = 0; x < box.width; ++x) {
+      if (r[x] == 0 || in[x] != 0) continue;
+      const int k = rule.nearest_colour(f + 3 * x, w + 3 * x);
+      if (k >= 0) ++votes[static_cast<size_t>(k)];
+    }
+  }
+  const int colour = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  cv::Mat cover(box.size(), CV_32FC1);
+  for (int y = 0; y < box.height; ++y) {
+    const uint8_t* f = frame.ptr<uint8_t>(window.y + box.y + y) + 3 * (window.x + box.x);
+    const uint8_t* w = water.ptr<uint8_t>(box.y + y) + 3 * box.x;
+    float* c = cover.ptr<float>(y);
+    for (int x = 0; x < box.width; ++x) c[x] = rule.cover(f + 3 * x, w + 3 * x, colour);
+  }
+  return measure_hull_length_px(cover, region);
 }
 
 }  // namespace
@@ -98,6 +146,7 @@ std::vector<Blob> BoatSegmenter::segment(const cv::Mat& frame_bgr) {
   // (3) Classify each window's pixels, clean up, fill holes, split; (4) the blob rule.
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
   cv::Mat binary;
+  cv::Mat raw;
   cv::Mat labels;
   cv::Mat stats;
   cv::Mat centroids;
@@ -113,6 +162,7 @@ std::vector<Blob> BoatSegmenter::segment(const cv::Mat& frame_bgr) {
     }
     // Holes are filled first too: the thin rim of hull around a deck marker would not survive the opening.
     fill_holes(binary);
+    binary.copyTo(raw);
     cv::morphologyEx(binary, binary, cv::MORPH_OPEN, kernel);
     cv::morphologyEx(binary, binary, cv::MORPH_CLOSE, kernel);
     fill_holes(binary);
@@ -142,6 +192,7 @@ std::vector<Blob> BoatSegmenter::segment(const cv::Mat& frame_bgr) {
            area > options_.max_area_ratio * expected_area_px_)) {
         continue;
       }
+      b.length_px = component_length_px(frame_bgr, window, window_water_, raw, labels, i, local, rule);
       blobs.push_back(std::move(b));
     }
   }

@@ -222,7 +222,7 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
     for (size_t j = 0; j < blobs.size(); ++j) {
       const double ratio = blobs[j].area_px / std::max(1.0, tracker.single_boat_area_px());
       if (owners[j] == 1 && !blobs[j].touches_border && ratio > 0.7 && ratio < 1.3) {
-        scale.add_long_axis_px(blobs[j].long_axis_px);
+        scale.add_long_axis_px(blobs[j].length_px > 0.0 ? blobs[j].length_px : blobs[j].long_axis_px);
       }
     }
     AnalyzedFrame record;

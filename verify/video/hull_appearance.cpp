@@ -73,7 +73,7 @@ PixelRule::PixelRule(const HullAppearance& appearance, cv::Vec3f spread, PixelRu
     const float norm2 = h.dot(h);
     if (norm2 <= 0.0f) continue;
     const auto off = static_cast<float>(options_.max_off_line);
-    lines_.push_back({h, norm2, off * off * norm2});
+    lines_.push_back({r, h, norm2, off * off * norm2});
   }
   for (size_t i = 0; i < lines_.size(); ++i) {
     for (size_t j = i + 1; j < lines_.size(); ++j) {
@@ -154,6 +154,44 @@ bool PixelRule::is_boat(const uint8_t* bgr, const uint8_t* water_bgr) const {
   cv::Vec3f z;
   if (!whitened(bgr, water_bgr, z)) return false;
   return on_a_line(z, water_bgr, 1.0) || on_a_plane(z, water_bgr);
+}
+
+int PixelRule::nearest_colour(const uint8_t* bgr, const uint8_t* water_bgr) const {
+  const cv::Vec3f z = relative_difference(bgr, water_bgr).mul(inv_spread_);
+  const float z2 = z.dot(z);
+  int nearest = -1;
+  float nearest_sin2 = 2.0f;
+  for (size_t i = 0; i < lines_.size(); ++i) {
+    const float along = z.dot(lines_[i].h);
+    if (along <= 0.0f) continue;
+    const float sin2 = 1.0f - along * along / (lines_[i].norm2 * z2);
+    if (sin2 < nearest_sin2) {
+      nearest_sin2 = sin2;
+      nearest = static_cast<int>(i);
+    }
+  }
+  return nearest;
+}
+
+float PixelRule::cover(const uint8_t* bgr, const uint8_t* water_bgr, int colour) const {
+  if (colour < 0 || colour >= colour_count()) return 0.0f;
+  const Line& l = lines_[static_cast<size_t>(colour)];
+  // BT.601 luma weights, BGR order.
+  constexpr float kB = 0.114f;
+  constexpr float kG = 0.587f;
+  constexpr float kR = 0.299f;
+  // The hull's difference from the water, in levels (relative_difference reads water below 8 as 8).
+  const auto level = [water_bgr](int c) { return std::max(8.0f, static_cast<float>(water_bgr[c])); };
+  const float hull_luma = kB * level(0) * l.r[0] + kG * level(1) * l.r[1] + kR * level(2) * l.r[2];
+  if (std::abs(hull_luma) >= kLumaCoverLevels) {
+    const auto diff = [bgr, water_bgr](int c) {
+      return static_cast<float>(bgr[c]) - static_cast<float>(water_bgr[c]);
+    };
+    const float luma = kB * diff(0) + kG * diff(1) + kR * diff(2);
+    return luma / hull_luma;
+  }
+  const cv::Vec3f z = relative_difference(bgr, water_bgr).mul(inv_spread_);
+  return z.dot(l.h) / l.norm2;
 }
 
 bool PixelRule::is_candidate(const uint8_t* bgr, const uint8_t* water_bgr, double share_scale) const {

@@ -58,8 +58,21 @@ class PixelRule {
   /// True if the pixel differs from the water at all, in any direction.
   [[nodiscard]] bool differs(const uint8_t* bgr, const uint8_t* water_bgr) const;
 
+  /// The number of hull colours (lines) the rule holds.
+  [[nodiscard]] int colour_count() const { return static_cast<int>(lines_.size()); }
+  /// The index (0..colour_count()-1) of the hull colour whose line the pixel lies nearest by angle, or -1 if
+  /// it lies on no hull colour's side of the water.
+  [[nodiscard]] int nearest_colour(const uint8_t* bgr, const uint8_t* water_bgr) const;
+  /// The fraction of the pixel that a hull of colour `colour` (an index as nearest_colour() gives) covers,
+  /// unclamped: read from luma where that hull's luma differs from the water's by at least
+  /// `kLumaCoverLevels` (4:2:0 video and JPEG carry colour at half resolution, so at a hull's edge colour
+  /// reads up to a pixel of extra hull), else from colour (the share z.h / |h|^2). 0 for a bad index.
+  [[nodiscard]] float cover(const uint8_t* bgr, const uint8_t* water_bgr, int colour) const;
+  static constexpr float kLumaCoverLevels = 20.0f;
+
  private:
   struct Line {
+    cv::Vec3f r;  ///< the colour, relative to the water (not whitened)
     cv::Vec3f h;
     float norm2;
     float off2;  ///< squared tolerance off the line

@@ -1,0 +1,35 @@
+// The length of one hull seen from above, to sub-pixel precision, from how much of each pixel it covers.
+//
+// A pixel threshold cannot place an end that narrows to a point: the half-covered pixels of a tip stop where
+// the hull is about 0.6 px wide, 0.3-0.5 px short of it, while a blunt end's are exact, so any extent of
+// thresholded pixels is shape-dependent by about 0.5 px per end (5 % of a 20 px boat). Here instead:
+//   1. the outline is placed where the cover crosses 0.5 between 4-neighbouring pixels (linear
+//      interpolation of the cover, exact for a straight edge);
+//   2. the outline's points are projected on the region's principal axis (second moments) and the length is
+//      their extent along it (an extent, not a rectangle fitted round the points: minAreaRect of a square
+//      stern's outline reads a fraction of a pixel long at its corners);
+//   3. an end whose two sides, fitted 0.5-3 px in from the extreme, are less than 1.6 px apart at the
+//      extreme is pointed, and it is extended to where its sides meet (at most 1 px).
+// @see boat_segmenter.h, which computes the cover (hull_appearance.h PixelRule::cover) and the region.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace flotilla::video {
+
+/// Constants of the measurement, pixels.
+struct HullLengthOptions {
+  double cut_in_px = 2.5;     ///< each end is modelled beyond a cut this far in from the outline's extreme
+  double width_step_px = 1.0;  ///< the width at the cut is the mean over this much of the axis
+};
+
+/// The hull's length in pixels along the principal axis of `region`, from `cover`.
+/// `cover`: CV_32FC1, the fraction of each pixel the hull covers (any value; read clamped to 0..1);
+/// `region`: CV_8UC1 of the same size, non-zero on the hull's pixels (holes filled), with at least one pixel
+/// of margin to the edge of the image on every side. Pixels inside the region (all 8 neighbours in it) count
+/// as covered whatever `cover` says (a deck or cabin of another colour). Returns 0 if the region has fewer
+/// than 3 pixels or the inputs do not match.
+[[nodiscard]] double measure_hull_length_px(const cv::Mat& cover, const cv::Mat& region,
+                                            const HullLengthOptions& options = {});
+
+}  // namespace flotilla::video
