@@ -16,6 +16,8 @@ constexpr double kInfeasible = 1e9;
 constexpr double kCostUnitsPerPixel = 1000.0;
 constexpr int kMaxSlotsPerBlob = 4;
 constexpr int kLloydIterations = 4;
+constexpr double kAxisHalfLength = 0.25;         // of the boat length: half a hull's centre line
+constexpr double kMinAxisSpeedPxPerFrame = 0.3;  // slower, a boat's heading is not known from its motion
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -119,11 +121,33 @@ Status IdentityTracker::start(const std::vector<VehicleLabel>& labels, const std
 void IdentityTracker::split_shared_blob(const Blob& blob, const std::vector<size_t>& owners,
                                         std::vector<Point2>& out) const {
   out.clear();
-  for (size_t i : owners) out.push_back(tracks_[i].position_px);
-  split_blob(blob, out);
+  std::vector<Point2> axes;
+  for (size_t i : owners) {
+    out.push_back(tracks_[i].position_px);
+    // A moving boat points along its velocity: its pixels are nearest its centre line, not its centre (two
+    // boats passing side by side are split along their length, not across it).
+    const Point2 v = tracks_[i].velocity_px_per_frame;
+    const double speed = std::hypot(v.x, v.y);
+    const double half = speed > kMinAxisSpeedPxPerFrame ? kAxisHalfLength * boat_length_px_ / speed : 0.0;
+    axes.push_back({v.x * half, v.y * half});
+  }
+  split_blob(blob, out, axes);
 }
 
-void split_blob(const Blob& blob, std::vector<Point2>& centres) {
+namespace {
+
+/// Distance from `p` to the segment centre +- `axis`.
+double dist_to_axis(Point2 p, Point2 centre, Point2 axis) {
+  const double a2 = axis.x * axis.x + axis.y * axis.y;
+  if (a2 <= 0.0) return dist(p, centre);
+  const double t = std::clamp(((p.x - centre.x) * axis.x + (p.y - centre.y) * axis.y) / a2, -1.0, 1.0);
+  return dist(p, {centre.x + t * axis.x, centre.y + t * axis.y});
+}
+
+}  // namespace
+
+void split_blob(const Blob& blob, std::vector<Point2>& centres, const std::vector<Point2>& axes) {
+  const auto axis = [&axes](size_t k) { return k < axes.size() ? axes[k] : Point2{}; };
   std::vector<Point2> sums(centres.size());
   std::vector<double> counts(centres.size());
   for (int iteration = 0; iteration < kLloydIterations; ++iteration) {
@@ -136,7 +160,8 @@ void split_blob(const Blob& blob, std::vector<Point2>& centres) {
         const Point2 p{blob.bbox_px.x + x + 0.5, blob.bbox_px.y + y + 0.5};
         size_t nearest = 0;
         for (size_t k = 1; k < centres.size(); ++k) {
-          if (dist(p, centres[k]) < dist(p, centres[nearest])) nearest = k;
+          if (dist_to_axis(p, centres[k], axis(k)) < dist_to_axis(p, centres[nearest], axis(nearest)))
+            nearest = k;
         }
         sums[nearest].x += p.x;
         sums[nearest].y += p.y;

@@ -94,8 +94,9 @@ class IdentityTracker {
   double boat_length_px_ = 0.0;
 };
 
-/// Splits `blob`'s pixels between `centres` (the seeds, moved to the parts' centroids) by k-means.
-void split_blob(const Blob& blob, std::vector<Point2>& centres);
+/// Splits `blob`'s pixels between `centres` (the seeds, moved to the parts' centroids) by k-means; with
+/// `axes`, a pixel's distance to part k is to the segment centres[k] +- axes[k] (a boat's centre line).
+void split_blob(const Blob& blob, std::vector<Point2>& centres, const std::vector<Point2>& axes = {});
 
 /// The centroid of one boat's part of a blob that holds `parts` boats' area: k-means seeded at the boat's
 /// predicted position and at the blob's pixels farthest from it.
