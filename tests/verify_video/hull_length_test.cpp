@@ -32,7 +32,7 @@ Shape box(double a, double b) {
 /// The renderer's hull (boat_painter.cpp): a two-segment pointed bow and a square stern, half length `a`.
 Shape bow_and_stern(double a, double b) {
   return [a, b](double u, double v) {
-    const double pts[7][2] = {{a, 0.0},         {0.8 * a, 0.5 * b}, {0.45 * a, b},       {-a, 0.9 * b},
+    const double pts[7][2] = {{a, 0.0},       {0.8 * a, 0.5 * b}, {0.45 * a, b},      {-a, 0.9 * b},
                               {-a, -0.9 * b}, {0.45 * a, -b},     {0.8 * a, -0.5 * b}};
     for (int i = 0; i < 7; ++i) {
       const double* p = pts[i];
@@ -81,7 +81,8 @@ Errors errors(const Shape& shape, double length_px, int n, double noise = 0.0) {
     cv::Mat region;
     paint(shape, 32.0 + unit(rng), 32.0 + unit(rng), 3.14159265358979 * unit(rng), cover, region);
     if (noise > 0.0) {
-      for (auto it = cover.begin<float>(); it != cover.end<float>(); ++it) *it += static_cast<float>(gauss(rng));
+      for (auto it = cover.begin<float>(); it != cover.end<float>(); ++it)
+        *it += static_cast<float>(gauss(rng));
     }
     const double error = measure_hull_length_px(cover, region) - length_px;
     e.mean += error / n;

@@ -7,11 +7,11 @@
 // its holes are filled (decks, cabins and markers of other colours inside a hull), and it is split into
 // 8-connected components; each component's length is measured sub-pixel (hull_length.h) on the component
 // regrown 2 px into the pixels the rule took (the opening takes 1-2 px off a pointed tip), from the cover of
-// the blob's own hull colour (the one most of its outline's pixels lie nearest). (4) Blob rule, documented in docs/VIDEO.md: keep a component if area >=
-// min_area_px, its fill of the minimum-area rectangle >= min_fill, its aspect (long/short) <= max_aspect,
-// and, once the expected single-boat area A is known, A*min_area_ratio <= area <= A*max_area_ratio (touching
-// boats merge into one blob of about k*A). What passes and is no boat (glint on white hulls, a buoy) is left
-// to the tracker's gate (persistence).
+// the blob's own hull colour (the one most of its outline's pixels lie nearest). (4) Blob rule, documented in
+// docs/VIDEO.md: keep a component if area >= min_area_px, its fill of the minimum-area rectangle >= min_fill,
+// its aspect (long/short) <= max_aspect, and, once the expected single-boat area A is known, A*min_area_ratio
+// <= area <= A*max_area_ratio (touching boats merge into one blob of about k*A). What passes and is no boat
+// (glint on white hulls, a buoy) is left to the tracker's gate (persistence).
 //
 // The hull colours are learned from the labelled boats (learn()); until then hulls are taken to be darker
 // than the water.
@@ -34,8 +34,8 @@ struct Blob {
   double long_axis_px = 0.0;  ///< minimum-area rectangle, long side (pixel extents, i.e. +1)
   double short_axis_px = 0.0;
   double length_px = 0.0;  ///< the hull's length, sub-pixel from its cover (hull_length.h); 0 if unmeasured
-  double angle_deg = 0.0;       ///< the rectangle's angle, cv::RotatedRect convention
-  cv::Rect bbox_px;             ///< bounding box in the frame
+  double angle_deg = 0.0;  ///< the rectangle's angle, cv::RotatedRect convention
+  cv::Rect bbox_px;        ///< bounding box in the frame
   bool touches_border = false;  ///< cut by the image edge: size and centroid are partial
   cv::Mat mask;                 ///< CV_8UC1, bbox-sized, 255 on the region's pixels
 };

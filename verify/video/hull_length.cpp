@@ -11,11 +11,6 @@ namespace {
 
 constexpr float kHalf = 0.5f;
 
-struct AxisPoint {
-  double s;  ///< along the principal axis
-  double t;  ///< across it
-};
-
 /// A pixel's cover, and where its centre projects on the axis.
 struct Mass {
   double s;
@@ -87,12 +82,8 @@ double measure_hull_length_px(const cv::Mat& cover, const cv::Mat& region, const
     float* out = c.ptr<float>(y);
     for (int x = 0; x < c.cols; ++x) out[x] = i[x] != 0 ? 1.0f : std::clamp(in[x], 0.0f, 1.0f);
   }
-  std::vector<AxisPoint> outline;
-  const auto add = [&](double x, double y) {
-    const double dx = x - cx;
-    const double dy = y - cy;
-    outline.push_back({dx * ux + dy * uy, -dx * uy + dy * ux});
-  };
+  std::vector<double> outline;  // the outline's points, along the axis
+  const auto add = [&](double x, double y) { outline.push_back((x - cx) * ux + (y - cy) * uy); };
   const int dxs[4] = {1, -1, 0, 0};
   const int dys[4] = {0, 0, 1, -1};
   for (int y = 0; y < c.rows; ++y) {
@@ -112,12 +103,9 @@ double measure_hull_length_px(const cv::Mat& cover, const cv::Mat& region, const
     }
   }
   if (outline.size() < 4) return 0.0;
-  double s_min = outline.front().s;
-  double s_max = s_min;
-  for (const AxisPoint& p : outline) {
-    s_min = std::min(s_min, p.s);
-    s_max = std::max(s_max, p.s);
-  }
+  const auto [lowest, highest] = std::minmax_element(outline.begin(), outline.end());
+  const double s_min = *lowest;
+  const double s_max = *highest;
   // The masses of the pixels near the outline (inside pixels are whole), and each end placed from them
   // at a cut `options.cut_in_px` in from the outline's extreme.
   std::vector<Mass> masses;

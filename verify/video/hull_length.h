@@ -3,13 +3,16 @@
 // A pixel threshold cannot place an end that narrows to a point: the half-covered pixels of a tip stop where
 // the hull is about 0.6 px wide, 0.3-0.5 px short of it, while a blunt end's are exact, so any extent of
 // thresholded pixels is shape-dependent by about 0.5 px per end (5 % of a 20 px boat). Here instead:
-//   1. the outline is placed where the cover crosses 0.5 between 4-neighbouring pixels (linear
-//      interpolation of the cover, exact for a straight edge);
-//   2. the outline's points are projected on the region's principal axis (second moments) and the length is
-//      their extent along it (an extent, not a rectangle fitted round the points: minAreaRect of a square
-//      stern's outline reads a fraction of a pixel long at its corners);
-//   3. an end whose two sides, fitted 0.5-3 px in from the extreme, are less than 1.6 px apart at the
-//      extreme is pointed, and it is extended to where its sides meet (at most 1 px).
+//   1. the principal axis of the region (second moments), and the outline placed where the cover crosses
+//      0.5 between 4-neighbouring pixels (linear interpolation of the cover); its extreme points along the
+//      axis only place a cut `cut_in_px` in from each end;
+//   2. beyond each cut, the hull's area A, its width W at the cut and how fast the width narrows outwards
+//      k, all from the cover of the pixels (each pixel's cover spread over its projection on the axis, so
+//      they are exact for a straight-sided end whatever the pixel grid); the end is taken for a power law
+//      w(d) = W (1 - d/e)^p, which holds a point (p = 1), a round end (p = 1/2) and a square one (p = 0),
+//      and is e = A W / (W^2 - k A) beyond the cut. No switch between pointed and blunt ends is needed.
+// On exact-cover shapes at 16-29 px (15-26 px/m for a 1.1 m boat), random poses: bias within 0.3 px for
+// kayaks (pointed at both ends), ellipses, boxes and the renderer's hull (hull_length_test.cpp).
 // @see boat_segmenter.h, which computes the cover (hull_appearance.h PixelRule::cover) and the region.
 #pragma once
 
@@ -19,7 +22,7 @@ namespace flotilla::video {
 
 /// Constants of the measurement, pixels.
 struct HullLengthOptions {
-  double cut_in_px = 2.5;     ///< each end is modelled beyond a cut this far in from the outline's extreme
+  double cut_in_px = 2.5;      ///< each end is modelled beyond a cut this far in from the outline's extreme
   double width_step_px = 1.0;  ///< the width at the cut is the mean over this much of the axis
 };
 
