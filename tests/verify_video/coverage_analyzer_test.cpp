@@ -101,7 +101,7 @@ TEST_F(CoverageAnalyzerTest, CleanVideoMatchesTruth) {
   expect_coverage_matches_truth(a);
   EXPECT_NEAR(truth.coverage(2), 0.5, 0.01);  // the fixture's radius 4 is blocked half of the time
   EXPECT_EQ(identity_swaps(a), 0);
-  EXPECT_NEAR(a.px_per_m, 20.0, 0.6);  // minAreaRect + 1 px reads rotated hulls about 2 % long
+  EXPECT_NEAR(a.px_per_m, 20.0, 0.6);  // the sub-pixel hull length reads 20.12 here
   EXPECT_TRUE(a.scale_estimated);
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "tests/verify_video/crossing_scenario.h"
+#include "verify/video/boat_painter.h"
 
 namespace flotilla::video {
 namespace {
@@ -15,6 +16,17 @@ std::string temp_path(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "flotilla_renderer_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
+}
+
+// Tests that a hull is painted with its exact cover at its nominal size: its paint adds up to the outline's
+// area (a 22 x 10 px hull: 185.9 px; OpenCV's anti-aliased fill painted about 0.7 px beyond an outline).
+TEST(RendererTest, HullPaintIsItsArea) {
+  const HullPaint white{cv::Scalar(255, 255, 255), cv::Scalar(255, 255, 255)};
+  for (double angle : {0.0, 0.3, 1.1, 2.5}) {
+    cv::Mat frame(64, 64, CV_8UC3, cv::Scalar(0, 0, 0));
+    draw_hull(frame, {31.7, 32.2}, angle, 22.0, 10.0, std::nullopt, white);
+    EXPECT_NEAR(cv::sum(frame)[0] / 255.0, 185.9, 1.0) << "angle " << angle;
+  }
 }
 
 // Tests that the truth coverage follows the crossing geometry: blocked while |y| <= r, i.e. 2r/16 of the run.
