@@ -46,14 +46,7 @@ double component_length_px(const cv::Mat& frame, const cv::Rect& window, const c
   const cv::Rect box(local.x - kMarginPx, local.y - kMarginPx, local.width + 2 * kMarginPx,
                      local.height + 2 * kMarginPx);
   if ((box & cv::Rect(0, 0, window.width, window.height)) != box) return 0.0;  // too near the window's edge
-  cv::Mat region = (labels(box) == label);
-  const cv::Mat raw_box = raw(box);
-  cv::Mat grown;
-  for (int i = 0; i < kRegrowPx; ++i) {
-    cv::dilate(region, grown, cv::Mat());
-    cv::bitwise_and(grown, raw_box, grown);
-    cv::bitwise_or(region, grown, region);
-  }
+  const cv::Mat region = (labels(box) == label);
   // The blob's hull colour: the one most of its outline's pixels lie nearest.
   cv::Mat inner;
   cv::erode(region, inner, cv::Mat());
@@ -77,7 +70,9 @@ double component_length_px(const cv::Mat& frame, const cv::Rect& window, const c
     float* c = cover.ptr<float>(y);
     for (int x = 0; x < box.width; ++x) c[x] = rule.cover(f + 3 * x, w + 3 * x, colour);
   }
-  return measure_hull_length_px(cover, region);
+  HullLengthOptions options;
+  options.regrow_px = kRegrowPx;
+  return measure_hull_length_px(cover, region, options, raw(box));
 }
 
 }  // namespace

@@ -10,6 +10,39 @@ namespace flotilla::video {
 namespace {
 
 constexpr float kHalf = 0.5f;
+constexpr float kBand = 0.3f;    // cover of a band (a wake) that goes on beyond a hull's edge
+constexpr int kBandPx = 3;       // ... for this many pixels
+constexpr float kSolid = 0.75f;  // an edge pixel covered less than this may be a band's
+constexpr int kPeelPx = 3;       // a band is peeled off the region at most this deep
+constexpr int kDx[4] = {1, -1, 0, 0};
+constexpr int kDy[4] = {0, 0, 1, -1};
+
+float clamped_at(const cv::Mat& cover, int x, int y) {
+  if (x < 0 || y < 0 || x >= cover.cols || y >= cover.rows) return 0.0f;
+  return std::clamp(cover.at<float>(y, x), 0.0f, 1.0f);
+}
+
+/// True if, from pixel (x, y) at the edge of `region`, something covered goes on for kBandPx pixels outside
+/// the region in a direction leaving it: a wake or a glint touching the hull, not the hull's own edge (which
+/// falls to water within a pixel or two, a pointed tip included).
+bool leads_into_band(const cv::Mat& cover, const cv::Mat& region, int x, int y) {
+  for (int k = 0; k < 4; ++k) {
+    const int bx = x - kDx[k];
+    const int by = y - kDy[k];
+    if (bx < 0 || by < 0 || bx >= region.cols || by >= region.rows || region.at<uint8_t>(by, bx) == 0)
+      continue;
+    bool band = true;
+    for (int step = 1; step <= kBandPx && band; ++step) {
+      const int qx = x + step * kDx[k];
+      const int qy = y + step * kDy[k];
+      const bool in_region =
+          qx >= 0 && qy >= 0 && qx < region.cols && qy < region.rows && region.at<uint8_t>(qy, qx) != 0;
+      band = !in_region && clamped_at(cover, qx, qy) >= kBand;
+    }
+    if (band) return true;
+  }
+  return false;
+}
 
 /// A pixel's cover, and where its centre projects on the axis.
 struct Mass {
@@ -60,8 +93,44 @@ double end_beyond(const std::vector<Mass>& masses, double cut, double a, double 
 
 }  // namespace
 
-double measure_hull_length_px(const cv::Mat& cover, const cv::Mat& region, const HullLengthOptions& options) {
-  if (cover.type() != CV_32FC1 || region.type() != CV_8UC1 || cover.size() != region.size()) return 0.0;
+double measure_hull_length_px(const cv::Mat& cover, const cv::Mat& core, const HullLengthOptions& options,
+                              const cv::Mat& grow_into) {
+  if (cover.type() != CV_32FC1 || core.type() != CV_8UC1 || cover.size() != core.size()) return 0.0;
+  if (!grow_into.empty() && (grow_into.type() != CV_8UC1 || grow_into.size() != core.size())) return 0.0;
+  // The region: the core regrown into `grow_into`, but not into a band leading away from it.
+  cv::Mat region = core.clone();
+  cv::Mat grown;
+  for (int i = 0; i < (grow_into.empty() ? 0 : options.regrow_px); ++i) {
+    cv::dilate(region, grown, cv::Mat());
+    cv::Mat next = region.clone();
+    for (int y = 0; y < region.rows; ++y) {
+      for (int x = 0; x < region.cols; ++x) {
+        if (region.at<uint8_t>(y, x) != 0 || grown.at<uint8_t>(y, x) == 0 || grow_into.at<uint8_t>(y, x) == 0)
+          continue;
+        if (!leads_into_band(cover, region, x, y)) next.at<uint8_t>(y, x) = 255;
+      }
+    }
+    region = next;
+  }
+  // Peel off a translucent band the region took in (a fresh wake, as bright as a white hull's edge pixels):
+  // edge pixels less than kSolid covered that lead into a band; the band then counts as water.
+  cv::Mat band(region.size(), CV_8UC1, cv::Scalar(0));
+  for (int i = 0; i < kPeelPx; ++i) {
+    cv::Mat next = region.clone();
+    bool peeled = false;
+    for (int y = 0; y < region.rows; ++y) {
+      for (int x = 0; x < region.cols; ++x) {
+        if (region.at<uint8_t>(y, x) == 0 || clamped_at(cover, x, y) >= kSolid) continue;
+        if (leads_into_band(cover, region, x, y)) {
+          next.at<uint8_t>(y, x) = 0;
+          band.at<uint8_t>(y, x) = 255;
+          peeled = true;
+        }
+      }
+    }
+    region = next;
+    if (!peeled) break;
+  }
   const cv::Moments m = cv::moments(region, /* binaryImage = */ true);
   if (m.m00 < 3.0) return 0.0;
   const double cx = m.m10 / m.m00;
@@ -80,12 +149,24 @@ double measure_hull_length_px(const cv::Mat& cover, const cv::Mat& region, const
     const float* in = cover.ptr<float>(y);
     const uint8_t* i = inside.ptr<uint8_t>(y);
     float* out = c.ptr<float>(y);
-    for (int x = 0; x < c.cols; ++x) out[x] = i[x] != 0 ? 1.0f : std::clamp(in[x], 0.0f, 1.0f);
+    for (int x = 0; x < c.cols; ++x) {
+      const float own = std::clamp(in[x], 0.0f, 1.0f);
+      out[x] = i[x] != 0 && own < kHalf ? 1.0f : own;
+    }
+  }
+  c.setTo(0.0f, band);
+  // Round the region, a pixel that leads into a band is the band's, not the hull's edge.
+  for (int y = 0; y < c.rows; ++y) {
+    for (int x = 0; x < c.cols; ++x) {
+      if (zone.at<uint8_t>(y, x) != 0 && region.at<uint8_t>(y, x) == 0 &&
+          leads_into_band(cover, region, x, y))
+        c.at<float>(y, x) = 0.0f;
+    }
   }
   std::vector<double> outline;  // the outline's points, along the axis
   const auto add = [&](double x, double y) { outline.push_back((x - cx) * ux + (y - cy) * uy); };
-  const int dxs[4] = {1, -1, 0, 0};
-  const int dys[4] = {0, 0, 1, -1};
+  const int* dxs = kDx;
+  const int* dys = kDy;
   for (int y = 0; y < c.rows; ++y) {
     const uint8_t* z = zone.ptr<uint8_t>(y);
     const float* row = c.ptr<float>(y);
