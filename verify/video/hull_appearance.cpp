@@ -176,6 +176,10 @@ int PixelRule::nearest_colour(const uint8_t* bgr, const uint8_t* water_bgr) cons
 float PixelRule::cover(const uint8_t* bgr, const uint8_t* water_bgr, int colour) const {
   if (colour < 0 || colour >= colour_count()) return 0.0f;
   const Line& l = lines_[static_cast<size_t>(colour)];
+  // Off the hull's line (farther than the rule allows) a pixel is something else: foam, glint, shadow.
+  const cv::Vec3f z = relative_difference(bgr, water_bgr).mul(inv_spread_);
+  const float along = z.dot(l.h);
+  if (z.dot(z) - along * along / l.norm2 > l.off2) return 0.0f;
   // BT.601 luma weights, BGR order.
   constexpr float kB = 0.114f;
   constexpr float kG = 0.587f;
@@ -190,8 +194,7 @@ float PixelRule::cover(const uint8_t* bgr, const uint8_t* water_bgr, int colour)
     const float luma = kB * diff(0) + kG * diff(1) + kR * diff(2);
     return luma / hull_luma;
   }
-  const cv::Vec3f z = relative_difference(bgr, water_bgr).mul(inv_spread_);
-  return z.dot(l.h) / l.norm2;
+  return along / l.norm2;
 }
 
 bool PixelRule::is_candidate(const uint8_t* bgr, const uint8_t* water_bgr, double share_scale) const {

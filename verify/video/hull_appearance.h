@@ -66,7 +66,8 @@ class PixelRule {
   /// The fraction of the pixel that a hull of colour `colour` (an index as nearest_colour() gives) covers,
   /// unclamped: read from luma where that hull's luma differs from the water's by at least
   /// `kLumaCoverLevels` (4:2:0 video and JPEG carry colour at half resolution, so at a hull's edge colour
-  /// reads up to a pixel of extra hull), else from colour (the share z.h / |h|^2). 0 for a bad index.
+  /// reads up to a pixel of extra hull), else from colour (the share z.h / |h|^2). 0 for a bad index and
+  /// for a pixel farther from the hull's line than the rule allows (foam, glint, shadow).
   [[nodiscard]] float cover(const uint8_t* bgr, const uint8_t* water_bgr, int colour) const;
   static constexpr float kLumaCoverLevels = 20.0f;
 
