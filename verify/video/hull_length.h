@@ -29,12 +29,12 @@ struct HullLengthOptions {
 
 /// The hull's length in pixels along the principal axis of its region, from `cover`.
 /// `cover`: CV_32FC1, the fraction of each pixel the hull covers (any value; read clamped to 0..1);
-/// `core`: CV_8UC1 of the same size, non-zero on the hull's pixels (holes filled), with a few pixels of margin
-/// to the edge of the image on every side; `grow_into` (optional, CV_8UC1, same size): pixels the core may
-/// be regrown into, `regrow_px` steps (a morphological opening takes 1-2 px off a pointed tip), except into
-/// a band that leads away from the hull (3 px of cover >= 0.3: a wake or a glint touching it), which is also
-/// left out of the outline and the ends. Pixels inside the region (all 8 neighbours in it) count as covered
-/// whatever `cover` says (a deck or cabin of another colour). Returns 0 if the region has fewer than 3
+/// `core`: CV_8UC1 of the same size, non-zero on the hull's pixels (holes filled), with a few pixels of
+/// margin to the edge of the image on every side; `grow_into` (optional, CV_8UC1, same size): pixels the core
+/// may be regrown into, `regrow_px` steps (a morphological opening takes 1-2 px off a pointed tip), except
+/// into a band that leads away from the hull (3 px of cover >= 0.3: a wake or a glint touching it), which is
+/// also left out of the outline and the ends. Pixels inside the region (all 8 neighbours in it) covered less
+/// than half count as covered (a deck or cabin of another colour). Returns 0 if the region has fewer than 3
 /// pixels or the inputs do not match.
 [[nodiscard]] double measure_hull_length_px(const cv::Mat& cover, const cv::Mat& core,
                                             const HullLengthOptions& options = {},
