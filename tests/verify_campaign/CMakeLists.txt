@@ -1,7 +1,7 @@
 # Campaign files, decisions and attribution (no processes), then end-to-end runs of `flotilla verify` and
 # `flotilla merge` on tiny-guard.conf (a few seconds each).
 flotilla_add_test(verify_campaign_test
-  SOURCES campaign_files_test.cpp campaign_decision_test.cpp resume_check_test.cpp
+  SOURCES campaign_files_test.cpp campaign_decision_test.cpp danger_score_test.cpp resume_check_test.cpp
   LIBS flotilla_campaign flotilla_test_support)
 
 flotilla_add_test(verify_campaign_statsmodels_test

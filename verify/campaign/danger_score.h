@@ -11,7 +11,7 @@ namespace flotilla::verify {
 /// - exposure: longest_exposure_s / exposure_s (a picture needs a run of exposure_s), or, when the
 ///   photographer never had a clear line of sight, 0.5 exp(max_los_clearance_m) (the margin by which it was
 ///   blocked; 0 when never in camera range);
-/// - collision: collision_distance_m / min_separation_m.
+/// - collision: collision_distance_m / min_separation_m, when collisions fail the mission (collisions_fail).
 /// Error trials score -infinity (they never enter an elite). Only the cross-entropy stage uses it; the
 /// estimate counts failures themselves, so a poor score costs trials, never correctness.
 double danger_score(const TrialRecord& r, const algorithms::MissionOutcomeParams& params);
