@@ -442,6 +442,24 @@ TEST(CampaignE2e, ImportanceSamplingWithAJointMixtureOverTheNormalInputs) {
   EXPECT_NE(log.find("no normal(mu, sigma) input"), std::string::npos) << log;
 }
 
+// Tests that the cross-entropy stage's iteration files name every column of their rows, the derived inputs
+// of mission.derived_inputs included (they were missing from the header, so the rows had more cells).
+TEST(CampaignE2e, CrossEntropyIterationFilesNameTheDerivedInputs) {
+  const std::string scenario = std::string(FLOTILLA_SOURCE_DIR) + "/scenarios/paper/table1-tight-short.conf";
+  const std::string dir = temp_dir("is-derived");
+  std::string log;
+  ASSERT_EQ(run({"verify", scenario, "--set", "mission.duration_s=8", "--out", dir, "--method", "importance",
+                 "--ce-samples", "6", "--ce-iterations", "1", "--trials", "2", "--jobs", "2"},
+                &log),
+            0)
+      << log;
+  TrialTable ce;
+  ASSERT_TRUE(read_trials_csv(dir + "/ce/iteration-0.csv", ce).ok());
+  ASSERT_EQ(ce.rows.size(), 6u);
+  EXPECT_NE(std::find(ce.input_names.begin(), ce.input_names.end(), "theta0"), ce.input_names.end());
+  EXPECT_EQ(ce.rows[0].inputs.size(), ce.input_names.size());
+}
+
 // Tests that usage errors exit 2 with a message naming the flag.
 TEST(CampaignE2e, BadFlagsNameTheFlag) {
   std::string log;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "verify/campaign/danger_score.h"
+#include "verify/sil/derived_inputs.h"
 #include "verify/sil/trial_setup.h"
 #include "verify/stats/cross_entropy.h"
 
@@ -50,6 +51,10 @@ Status run_cross_entropy(const Scenario& scenario, uint64_t seed, const CrossEnt
   if (specs.empty()) return Status::error("--method importance: the scenario has no random inputs to tilt");
   std::vector<std::string> names;
   for (const InputSpec& s : specs) names.push_back(s.name);
+  // The rows carry the derived inputs too (trial_runner.cpp), so the header must name them.
+  if (scenario.derived_inputs) {
+    for (const std::string& name : derived_input_names()) names.push_back(name);
+  }
   const std::string ce_dir = dir + "/ce";
   std::error_code ec;
   std::filesystem::create_directories(ce_dir + "/trials", ec);
