@@ -323,6 +323,22 @@ TEST(CampaignE2e, TrialsRepeatBitForBitAcrossJobsAndLoad) {
   EXPECT_GT(failures, 0u) << "the comparison should cover failing trials too";
 }
 
+// Expects `flotilla sil SCENARIO --trial K --seed S --proposal FILE` to re-run `row` of an
+// importance-sampling campaign: the same weight (all 17 digits) and the same digest.
+void expect_sil_reruns_row(const std::string& scenario, int seed, const std::string& proposal,
+                           const TrialRecord& row) {
+  std::string log;
+  ASSERT_EQ(run({"sil", scenario, "--trial", std::to_string(row.trial), "--seed", std::to_string(seed),
+                 "--proposal", proposal, "--out", temp_dir("is-sil")},
+                &log),
+            0)
+      << log;
+  char weight[64];
+  std::snprintf(weight, sizeof weight, "weight=%.17g\n", row.weight);
+  EXPECT_NE(log.find(weight), std::string::npos) << log;
+  EXPECT_NE(log.find("digest=" + row.digest), std::string::npos) << log;
+}
+
 // Tests --method importance end to end on the rare-event benchmark (scenarios/rare/guard-offset.conf, a
 // failure rate near 3 %): the cross-entropy stage writes its iterations and a proposal; the estimate is the
 // mean of weight x failed over trials.csv; the proposal draws failures far more often than the scenario
@@ -373,16 +389,7 @@ TEST(CampaignE2e, ImportanceSamplingWeighsTrialsDrawnFromAFittedProposal) {
   EXPECT_FALSE(fs::exists(given + "/ce"));
   EXPECT_EQ(results(given), results(fitted));
 
-  const TrialRecord& row = t.rows.front();
-  ASSERT_EQ(run({"sil", scenario, "--trial", std::to_string(row.trial), "--seed", "3", "--proposal", proposal,
-                 "--out", temp_dir("is-sil")},
-                &log),
-            0)
-      << log;
-  char weight[64];
-  std::snprintf(weight, sizeof weight, "weight=%.17g\n", row.weight);
-  EXPECT_NE(log.find(weight), std::string::npos) << log;
-  EXPECT_NE(log.find("digest=" + row.digest), std::string::npos) << log;
+  expect_sil_reruns_row(scenario, 3, proposal, t.rows.front());
 
   EXPECT_EQ(
       run({"verify", scenario, "--out", temp_dir("is-sprt"), "--method", "importance", "--sprt", "0.01"},
@@ -412,16 +419,7 @@ TEST(CampaignE2e, ImportanceSamplingWithAJointMixtureOverTheNormalInputs) {
   TrialTable t;
   ASSERT_TRUE(read_trials_csv(dir + "/trials.csv", t).ok());
   ASSERT_EQ(t.rows.size(), 60u);
-  const TrialRecord& row = t.rows.back();
-  ASSERT_EQ(run({"sil", scenario, "--trial", std::to_string(row.trial), "--seed", "4", "--proposal",
-                 dir + "/proposal.txt", "--out", temp_dir("is-mixture-sil")},
-                &log),
-            0)
-      << log;
-  char weight[64];
-  std::snprintf(weight, sizeof weight, "weight=%.17g\n", row.weight);
-  EXPECT_NE(log.find(weight), std::string::npos) << log;
-  EXPECT_NE(log.find("digest=" + row.digest), std::string::npos) << log;
+  expect_sil_reruns_row(scenario, 4, dir + "/proposal.txt", t.rows.back());
 
   EXPECT_EQ(run({"verify", scenario, "--out", temp_dir("is-mixture-bad"), "--ce-mixture", "2"}, &log), 2);
   EXPECT_NE(log.find("--ce-mixture need --method importance"), std::string::npos) << log;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tests/verify_stats/input_specs.h"
 #include "verify/stats/cross_entropy.h"
 #include "verify/stats/gaussian_mixture.h"
 #include "verify/stats/importance_tally.h"
@@ -12,16 +13,6 @@
 
 namespace flotilla::verify {
 namespace {
-
-std::vector<InputSpec> specs_of(const std::vector<std::pair<std::string, std::string>>& inputs) {
-  std::vector<InputSpec> specs;
-  for (const auto& [name, text] : inputs) {
-    auto s = parse_input_spec(name, text);
-    EXPECT_TRUE(s.ok()) << s.error();
-    specs.push_back(s.value());
-  }
-  return specs;
-}
 
 // Tests that two weighted, correlated clusters are recovered: weights, means and covariances within a few
 // standard errors of the generating ones, whatever order the points come in.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tests/verify_stats/input_specs.h"
 #include "verify/stats/cross_entropy.h"
 #include "verify/stats/importance_tally.h"
 #include "verify/stats/proposal.h"
@@ -12,16 +13,6 @@
 
 namespace flotilla::verify {
 namespace {
-
-std::vector<InputSpec> specs_of(const std::vector<std::pair<std::string, std::string>>& inputs) {
-  std::vector<InputSpec> specs;
-  for (const auto& [name, text] : inputs) {
-    auto s = parse_input_spec(name, text);
-    EXPECT_TRUE(s.ok()) << s.error();
-    specs.push_back(s.value());
-  }
-  return specs;
-}
 
 // x, y uniform, n normal, c a choice: the four families.
 std::vector<InputSpec> four_inputs() {

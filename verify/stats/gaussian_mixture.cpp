@@ -154,7 +154,7 @@ GaussianMixture fit_gaussian_mixture(const std::vector<std::vector<double>>& poi
   GaussianMixture out;
   double kept = 0;
   for (size_t k = 0; k < components; ++k) {
-    if (!(mix[k] > 1e-12) || prepare(mix[k], means[k], covs[k]).ok == false) continue;
+    if (!(mix[k] > 1e-12) || !prepare(mix[k], means[k], covs[k]).ok) continue;
     std::vector<double> mean(means[k].data(), means[k].data() + d);
     out.push_back(GaussianComponent{mix[k], std::move(mean), to_std(covs[k])});
     kept += mix[k];

@@ -493,7 +493,7 @@ Outcome<Proposal> parse_proposal(const std::vector<InputSpec>& specs, const std:
   }
   for (size_t i = 0; i < specs.size(); ++i) {
     const std::string key = "input." + specs[i].name;
-    const bool joint = std::find(p.joint.inputs.begin(), p.joint.inputs.end(), i) != p.joint.inputs.end();
+    const bool joint = in_joint(p, i);
     if (joint && seen.count(key)) return O::failure(where + ": " + key + ": also in joint.inputs");
     if (!joint && !seen.count(key)) return O::failure(where + ": " + key + " missing");
   }
