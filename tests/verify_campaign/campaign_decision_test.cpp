@@ -306,6 +306,40 @@ TEST(Attribution, SaysWhenAFitIsNotToBeTrusted) {
   EXPECT_TRUE(sound.distrust.empty()) << sound.distrust.front();
 }
 
+// Tests values a campaign never writes, as in a trials.csv edited or written by other tools: each gets one
+// error naming the trial, the input and the value; a choice input mixing numbers and labels still fits.
+TEST(Attribution, RefusesInputValuesNoCampaignWrites) {
+  const TrialTable clean = effect_of_x(400, 1);
+  const auto with_value = [&](const std::string& value) {
+    TrialTable t = clean;
+    t.rows[7].inputs[0].second = value;
+    return t;
+  };
+  AttributionOptions full;
+  full.full = true;
+  AttributionResult a;
+  for (const std::string bad : {"nan", "inf", "-inf", ""}) {
+    const Status s = attribute_failures(with_value(bad), full, a);
+    ASSERT_FALSE(s.ok()) << bad;
+    EXPECT_EQ(s.message(), "trial 7: input x is \"" + bad + "\", not a finite number");
+  }
+  Status s = attribute_failures(with_value("abc"), full, a);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "trial 7: input x is \"abc\", not a number, where 399 other trials have numbers");
+  s = attribute_failures(with_value("1e308"), full, a);  // finite, but its square is not
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "trial 7: input x is 1e308, too large to fit");
+  // choice(1, 2, many): numbers and a label, three levels, is a categorical input.
+  TrialTable choice = clean;
+  choice.input_names[1] = "crew";
+  for (size_t i = 0; i < choice.rows.size(); ++i) {
+    choice.rows[i].inputs[1] = {"crew", i % 3 == 0 ? "many" : std::to_string(1 + i % 3)};
+  }
+  ASSERT_TRUE(attribute_failures(choice, full, a).ok());
+  EXPECT_NE(std::find(a.fit.names.begin(), a.fit.names.end(), "crew=many"), a.fit.names.end())
+      << attribution_text(a);
+}
+
 // Tests the progress line's durations: rounded once, so 119.6 s is 2m00s (it printed 1m60s).
 TEST(ProgressLine, DurationsRoundBeforeSplitting) {
   EXPECT_EQ(format_duration(0.4), "0s");

@@ -192,11 +192,13 @@ TEST_F(CoverageAnalyzerTest, LabelsOnALaterFrame) {
   render(r, "later.avi");
   constexpr int kBlank = 8;
   const std::string spoiled = dir + "/spoiled.avi";
+  cv::Size size;
   {
     cv::VideoCapture in(video, cv::CAP_FFMPEG);
     ASSERT_TRUE(in.isOpened());
     cv::Mat frame;
     ASSERT_TRUE(in.read(frame));
+    size = frame.size();
     cv::VideoWriter out(spoiled, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
                         frame.size());
     ASSERT_TRUE(out.isOpened());
@@ -226,6 +228,13 @@ TEST_F(CoverageAnalyzerTest, LabelsOnALaterFrame) {
   const Status past = analyze_video(spoiled, o, a);
   ASSERT_FALSE(past.ok());
   EXPECT_EQ(past.message(), "--labels-frame: the video has only 161 frames");
+  // A label off the frame is named, not reported as water.
+  o.labels_frame = kBlank;
+  o.labels[1].seed_px = {-5.0, 3.5};
+  const Status off = analyze_video(spoiled, o, a);
+  ASSERT_FALSE(off.ok());
+  EXPECT_EQ(off.message(), "--labels: " + o.labels[1].name + "@-5,3.5 lies outside the " +
+                               std::to_string(size.width) + "x" + std::to_string(size.height) + " frame");
 }
 
 // Tests that a given --px-per-m is used as is and the outputs (csv files, samples) are written.

@@ -19,6 +19,19 @@ bool finite_number(const std::string& t, double& v) {
   return !t.empty() && *end == '\0' && std::isfinite(v);
 }
 
+/// True for a value no input kind writes: empty, or a number that is not finite ("nan", "inf"). A choice
+/// label is never empty, and is read as a number only if it is one.
+bool corrupt_value(const std::string& t) {
+  if (t.empty()) return true;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  return *end == '\0' && !std::isfinite(v);
+}
+
+/// A categorical column that holds numbers and more distinct labels than a choice input has: a numeric
+/// input with a few values that are not numbers (a file edited or written by other tools).
+constexpr size_t kMaxChoiceLabels = 20;
+
 std::string g(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.6g", v);
@@ -52,13 +65,50 @@ Status attribute_failures(const TrialTable& table, const AttributionOptions& opt
       continue;
     InputColumn c;
     c.name = table.input_names[i];
+    const TrialRecord* first_label = nullptr;  // the first row whose value is not a number
+    size_t numbers = 0;
     for (const TrialRecord* r : used) {
+      const std::string& value = r->inputs[i].second;
+      if (corrupt_value(value)) {
+        return Status::error("trial " + std::to_string(r->trial) + ": input " + c.name + " is \"" + value +
+                             "\", not a finite number");
+      }
       double v = 0;
-      if (!finite_number(r->inputs[i].second, v)) c.categorical = true;
+      if (finite_number(value, v)) {
+        ++numbers;
+      } else if (first_label == nullptr) {
+        first_label = r;
+      }
       c.numbers.push_back(v);
-      c.labels.push_back(r->inputs[i].second);
+      c.labels.push_back(value);
     }
-    if (c.categorical) c.numbers.clear();
+    c.categorical = first_label != nullptr;
+    if (c.categorical) {
+      std::vector<std::string> levels = c.labels;
+      std::sort(levels.begin(), levels.end());
+      const size_t distinct = static_cast<size_t>(std::unique(levels.begin(), levels.end()) - levels.begin());
+      if (numbers > 0 && distinct > std::max(kMaxChoiceLabels, used.size() / 2)) {
+        return Status::error("trial " + std::to_string(first_label->trial) + ": input " + c.name + " is \"" +
+                             first_label->inputs[i].second + "\", not a number, where " +
+                             std::to_string(numbers) + " other trials have numbers");
+      }
+      c.numbers.clear();
+    } else {
+      // Squares and products of the standardised values must stay finite (a value near 1e308 would not).
+      double sum = 0;
+      double sum2 = 0;
+      for (double v : c.numbers) {
+        sum += v;
+        sum2 += v * v;
+      }
+      if (!std::isfinite(sum) || !std::isfinite(sum2)) {
+        const auto widest = std::max_element(c.numbers.begin(), c.numbers.end(),
+                                             [](double a, double b) { return std::abs(a) < std::abs(b); });
+        const TrialRecord* r = used[static_cast<size_t>(widest - c.numbers.begin())];
+        return Status::error("trial " + std::to_string(r->trial) + ": input " + c.name + " is " +
+                             r->inputs[i].second + ", too large to fit");
+      }
+    }
     columns.push_back(std::move(c));
   }
   Eigen::VectorXd y(static_cast<Eigen::Index>(used.size()));

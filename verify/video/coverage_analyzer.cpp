@@ -202,6 +202,16 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
       ++index;
       continue;
     }
+    if (index == options.labels_frame) {
+      for (const auto& l : options.labels) {
+        if (l.seed_px.x < 0 || l.seed_px.y < 0 || l.seed_px.x >= frame.cols || l.seed_px.y >= frame.rows) {
+          char where[96];
+          std::snprintf(where, sizeof where, "@%g,%g lies outside the %dx%d frame", l.seed_px.x, l.seed_px.y,
+                        frame.cols, frame.rows);
+          return Status::error("--labels: " + l.name + where);
+        }
+      }
+    }
     if (index == options.labels_frame && !segmenter.learn(frame, label_points, known_colours)) {
       return Status::error("--labels: nothing differs from the water near any label on frame " +
                            std::to_string(index));
