@@ -98,6 +98,17 @@ TEST(CampaignE2e, JobsAndShardsDoNotChangeResults) {
   const nlohmann::json a = read_json(one + "/summary.json"), b = read_json(merged + "/summary.json");
   for (const char* k : {"estimate", "clopper_pearson", "wilson", "trials", "failures", "decision"})
     EXPECT_EQ(a.at(k), b.at(k)) << k;
+  // Merging into a folder that holds trials keeps them: one shard at a time, or a shard into the other
+  // (which used to replace its rows with the other's).
+  const std::string stepwise = temp_dir("stepwise");
+  EXPECT_EQ(run({"merge", stepwise, s0}, &log), 3) << "gaps: " << log;
+  ASSERT_EQ(run({"merge", stepwise, s1}, &log), 0) << log;
+  EXPECT_NE(log.find("already holds trials: they are merged too"), std::string::npos) << log;
+  EXPECT_EQ(results(stepwise), r1);
+  ASSERT_EQ(run({"merge", s0, s1}, &log), 0) << log;
+  EXPECT_EQ(results(s0), r1);
+  EXPECT_EQ(run({"merge", s1, one, "--out", merged}, &log), 2);
+  EXPECT_NE(log.find("unknown option --out"), std::string::npos) << log;
 }
 
 // Tests that a row torn in the middle (as a kill during the write leaves it) is dropped and re-run, so every

@@ -443,7 +443,8 @@ int run_merge_command(const std::vector<std::string>& args) {
         "usage: flotilla merge OUT SHARD_DIR...\n"
         "Combines the shards' trials.csv into OUT (trials.csv sorted by index, campaign.json, summary.json)\n"
         "after checking they are one campaign with no trial index twice with different results; reports\n"
-        "gaps and decides over the merged contiguous prefix. OUT can be resumed with flotilla verify.\n"
+        "gaps and decides over the merged contiguous prefix. OUT can be resumed with flotilla verify;\n"
+        "trials it already holds are merged too (merging again after more shards ran loses nothing).\n"
         "Exit codes: 0 decided, 1 overlap or unreadable shard, 2 usage, 3 undecided (gaps, too few).");
     return 0;
   }
@@ -451,8 +452,24 @@ int run_merge_command(const std::vector<std::string>& args) {
     std::fputs("usage: flotilla merge OUT SHARD_DIR...\n", stderr);
     return 2;
   }
+  for (const std::string& a : args) {
+    if (a.rfind("--", 0) == 0) {
+      std::fprintf(stderr, "flotilla merge: unknown option %s (usage: flotilla merge OUT SHARD_DIR...)\n",
+                   a.c_str());
+      return 2;
+    }
+  }
   const std::string& out = args[0];
-  const std::vector<std::string> dirs(args.begin() + 1, args.end());
+  std::vector<std::string> dirs(args.begin() + 1, args.end());
+  // Trials OUT already holds are merged too, not replaced (it must then be the same campaign).
+  std::error_code fs_error;  // a folder that does not exist is equivalent to none
+  const bool out_is_a_shard = std::any_of(dirs.begin(), dirs.end(), [&](const std::string& d) {
+    return std::filesystem::equivalent(d, out, fs_error);
+  });
+  if (!out_is_a_shard && std::filesystem::exists(out + "/trials.csv", fs_error)) {
+    std::fprintf(stderr, "flotilla merge: %s already holds trials: they are merged too\n", out.c_str());
+    dirs.push_back(out);
+  }
   MergedTrials merged;
   CampaignRule rule;
   if (Status s = merge_shards(dirs, merged); !s.ok()) {
