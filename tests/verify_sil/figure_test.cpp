@@ -122,8 +122,19 @@ TEST(MissionFigure, BadRowIsNamed) {
   std::ofstream(dir + "/poses.csv", std::ios::app) << "61,vip,vip,east,0,0,,,,0\n";
   const Status s = plot_trajectories(dir, dir + "/mission", "");
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("poses.csv:2406: true_x_m: \"east\" is not a number"), std::string::npos)
+  EXPECT_NE(s.message().find("poses.csv:2406: true_x_m: \"east\" is not a finite number"), std::string::npos)
       << s.message();
+  // "nan" and "inf" read as floats in Python, but are no position either.
+  for (const char* bad : {"nan", "inf"}) {
+    write_poses(dir);
+    std::ofstream(dir + "/poses.csv", std::ios::app) << "61,vip,vip," << bad << ",0,0,,,,0\n";
+    const Status b = plot_trajectories(dir, dir + "/mission", "");
+    ASSERT_FALSE(b.ok()) << bad;
+    EXPECT_NE(
+        b.message().find("poses.csv:2406: true_x_m: \"" + std::string(bad) + "\" is not a finite number"),
+        std::string::npos)
+        << b.message();
+  }
 }
 
 // Tests that a missing recording is named before any script runs.

@@ -105,10 +105,13 @@ def read_csv(path, required):
 
 def number(path, row, key, line=None):
     try:
-        return float(row[key])
+        value = float(row[key])
     except ValueError:
-        raise InputError("%s%s: %s: \"%s\" is not a number" % (path, "" if line is None else ":%d" % line,
-                                                               key, row[key]))
+        value = math.nan
+    if not math.isfinite(value):  # float() reads "nan" and "inf" too
+        raise InputError("%s%s: %s: \"%s\" is not a finite number" % (path, "" if line is None else ":%d" % line,
+                                                                      key, row[key]))
+    return value
 
 
 # ---------------------------------------------------------------------------------------------------- mission
@@ -150,6 +153,8 @@ def read_tracks(path):
         x = number(path, r, "true_x_m" if truth else "est_x_m", line)
         y = number(path, r, "true_y_m" if truth else "est_y_m", line)
         t = number(path, r, "t_s", line)
+        if not r["agent"]:
+            raise InputError("%s:%d: agent: empty" % (path, line))
         tr = tracks.setdefault(r["agent"], Track(r["agent"], r["role"] if r["role"] in ROLE_ORDER else "other"))
         if tr.t and t <= tr.t[-1]:
             continue  # one sample per time
@@ -168,7 +173,12 @@ def read_outcome(path):
                            "camera_range_m", "collision_distance_m", "exposure_s"])
     if len(rows) != 1:
         raise InputError("%s: %d rows, expected one" % (path, len(rows)))
-    return rows[0]
+    row = rows[0]
+    for key in ("protect_radius_m", "camera_range_m", "collision_distance_m", "exposure_s"):
+        number(path, row, key, 2)
+    if row["outcome"] == "failure" and row["first_failure_s"]:
+        number(path, row, "first_failure_s", 2)
+    return row
 
 
 def nice_step(span, count):
