@@ -227,7 +227,8 @@ TEST(CampaignParams, EscapedTextRoundTrips) {
 }
 
 // Tests that a campaign.json that is not valid JSON, or holds a field of the wrong type, is refused with a
-// message naming the file (the hand-written reader it replaced accepted `tru` and trailing commas).
+// message naming the file (the hand-written reader it replaced accepted `tru` and trailing commas); so is a
+// format other than 1 (another version's file).
 TEST(CampaignParams, MalformedFileIsRefused) {
   const std::string dir = temp_dir("params-bad");
   const std::string good =
@@ -239,10 +240,13 @@ TEST(CampaignParams, MalformedFileIsRefused) {
       {R"({"scenario": "/s.conf"})", "missing \"scenario_hash\""},
       {std::string(good).replace(good.find("\"seed\": 1"), 9, "\"seed\": -1"), "\"seed\" is not"},
       {std::string(good).replace(good.find("\"sets\": []"), 10, "\"sets\": [1]"), "\"sets\" holds"},
+      {"{\"format\": 2, " + good.substr(1), "\"format\" is 2; this flotilla reads format 1"},
   };
   CampaignParams back;
   bool found = false;
   std::ofstream(dir + "/campaign.json") << good;
+  ASSERT_TRUE(read_campaign_params(dir, back, found).ok());
+  std::ofstream(dir + "/campaign.json") << "{\"format\": 1, " + good.substr(1);
   ASSERT_TRUE(read_campaign_params(dir, back, found).ok());
   for (const auto& [text, why] : cases) {
     std::ofstream(dir + "/campaign.json") << text;

@@ -13,6 +13,8 @@
 namespace flotilla::verify {
 namespace {
 
+constexpr int kCampaignFormat = 1;  // campaign.json's "format"
+
 uint64_t fnv1a(const std::string& text, uint64_t h = 1469598103934665603ull) {
   for (unsigned char c : text) {
     h ^= c;
@@ -62,7 +64,7 @@ Status describe_scenario(const std::string& path, const std::vector<std::string>
 
 std::string campaign_params_json(const CampaignParams& p) {
   nlohmann::ordered_json j;
-  j["format"] = 1;
+  j["format"] = kCampaignFormat;
   j["scenario"] = p.scenario_path;
   j["scenario_hash"] = p.scenario_hash;
   j["sets"] = p.sets;
@@ -82,6 +84,11 @@ Status read_campaign_params(const std::string& dir, CampaignParams& out, bool& f
   if (!f) return Status::error(path + ": cannot read");
   const auto j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) return Status::error(path + ": not a JSON object");
+  // kCampaignFormat is the only one; a file without the key is older than the key and is format 1 too.
+  if (j.contains("format") && j["format"] != kCampaignFormat) {
+    return Status::error(path + ": \"format\" is " + j["format"].dump() + "; this flotilla reads format " +
+                         std::to_string(kCampaignFormat) + " (written by another version?)");
+  }
   auto string_field = [&](const char* key, std::string& into) -> Status {
     if (!j.contains(key)) return Status::error(path + ": missing \"" + key + "\"");
     if (!j[key].is_string()) return Status::error(path + ": \"" + key + "\" is not a string");
