@@ -80,6 +80,7 @@ VideoCheck check_video(const std::string& dir, const std::string& render_options
                       " --boat-length-m 1.1 --radii 1.5,3,5 --out " + dir + "/v " + analyze_options,
                   &code);
   EXPECT_EQ(code, 0) << out;
+  EXPECT_EQ(out.find("warning:"), std::string::npos) << out;  // the scale is right: no false alarm
   std::ifstream coverage(dir + "/v/coverage.csv");
   std::getline(coverage, line);  // header
   std::getline(coverage, line);

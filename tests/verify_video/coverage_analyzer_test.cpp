@@ -166,6 +166,7 @@ TEST_P(FootageTest, CoverageAndScaleMatchTruth) {
   ASSERT_TRUE(s.ok()) << s.message();
   expect_coverage_matches_truth(a, 2.0 / 161.0 + 1e-9);
   EXPECT_NEAR(a.px_per_m / r.px_per_m, 1.0, 0.03) << "px_per_m " << a.px_per_m;
+  EXPECT_EQ(a.scale_distrust, "");  // no false alarm on footage the scale is right for
   EXPECT_EQ(identity_swaps(a), 0);
 }
 

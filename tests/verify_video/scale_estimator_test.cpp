@@ -39,5 +39,23 @@ TEST(ScaleEstimatorTest, BoundedMemory) {
   EXPECT_NEAR(*s.long_axis_px(), 30.5, 0.5);
 }
 
+// Tests the distrust: lengths within a few per cent of each other are trusted; lengths of which a quarter
+// lost a tip (as on the isoluminant red kayak through H.264, docs/VIDEO.md) are flagged, naming the remedy.
+TEST(ScaleEstimatorTest, SaysWhenTheLengthsSpreadWidely) {
+  ScaleEstimator tight;
+  for (int i = 0; i < 1000; ++i) tight.add_long_axis_px(20.0 + 0.1 * (i % 7 - 3));
+  EXPECT_EQ(tight.distrust(), "");
+  EXPECT_LT(tight.spread().iqr_fraction, 0.03);
+  EXPECT_DOUBLE_EQ(tight.spread().inlier_fraction, 1.0);
+  ScaleEstimator lost_tips;
+  for (int i = 0; i < 1000; ++i)
+    lost_tips.add_long_axis_px(i % 4 == 0 ? 12.5 + 0.1 * (i % 9) : 16.0 + 0.1 * (i % 7));
+  EXPECT_NEAR(lost_tips.spread().inlier_fraction, 0.75, 0.01);
+  const std::string why = lost_tips.distrust();
+  EXPECT_NE(why.find("75.0 % of them within 15 %"), std::string::npos) << why;
+  EXPECT_NE(why.find("give --px-per-m"), std::string::npos) << why;
+  EXPECT_EQ(ScaleEstimator().distrust(), "");  // nothing measured: nothing to distrust (no scale either)
+}
+
 }  // namespace
 }  // namespace flotilla::video

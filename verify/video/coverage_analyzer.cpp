@@ -290,6 +290,7 @@ Status analyze_video(const std::string& video_path, const AnalyzeOptions& option
                            "': no whole single boat seen to estimate the scale; give --px-per-m");
     }
     out.px_per_m = *estimated;
+    out.scale_distrust = scale.distrust();
   } else {
     out.px_per_m = options.px_per_m;
   }

@@ -50,6 +50,7 @@ struct CoverageAnalysis {
   double px_per_m = 0.0;
   bool scale_estimated = false;  ///< true if px_per_m came from the boat length
   double boat_length_px = 0.0;   ///< measured long axis of one boat (0 if --px-per-m)
+  std::string scale_distrust;  ///< why the estimated scale is not to be trusted, or empty (scale_estimator.h)
   std::vector<AnalyzedFrame> frames;
 
   /// Fraction of frames blocked at radius index `radius_index`; 0 with no frames.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace flotilla::video {
 namespace {
@@ -36,6 +37,35 @@ std::optional<double> ScaleEstimator::long_axis_px() const {
     }
   }
   return sum / static_cast<double>(n);  // n >= 1: the median itself is an inlier
+}
+
+ScaleEstimator::Spread ScaleEstimator::spread() const {
+  Spread out;
+  if (samples_.empty()) return out;
+  std::vector<double> sorted = samples_;
+  std::sort(sorted.begin(), sorted.end());
+  const auto at = [&](double q) {
+    return sorted[static_cast<size_t>(q * static_cast<double>(sorted.size() - 1))];
+  };
+  const double median = at(0.5);
+  out.iqr_fraction = (at(0.75) - at(0.25)) / median;
+  const auto inliers = std::count_if(sorted.begin(), sorted.end(), [&](double v) {
+    return std::abs(v - median) <= kInlierFraction * median;
+  });
+  out.inlier_fraction = static_cast<double>(inliers) / static_cast<double>(sorted.size());
+  return out;
+}
+
+std::string ScaleEstimator::distrust() const {
+  const Spread s = spread();
+  if (s.iqr_fraction <= kMaxIqrFraction && s.inlier_fraction >= kMinInlierFraction) return "";
+  char text[256];
+  std::snprintf(
+      text, sizeof text,
+      "the boats' measured lengths spread widely (interquartile range %.1f %% of the median, %.1f %% "
+      "of them within 15 %% of it): the estimated scale may be off by several %%; give --px-per-m",
+      100.0 * s.iqr_fraction, 100.0 * s.inlier_fraction);
+  return text;
 }
 
 std::optional<double> ScaleEstimator::px_per_m(double boat_length_m) const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace flotilla::video {
@@ -25,6 +26,21 @@ class ScaleEstimator {
   [[nodiscard]] std::optional<double> long_axis_px() const;
   /// Pixels per metre for boats `boat_length_m` long (> 0), or nullopt with no measurements.
   [[nodiscard]] std::optional<double> px_per_m(double boat_length_m) const;
+
+  /// How widely the measurements spread: their interquartile range over the median, and the fraction within
+  /// 15 % of the median.
+  struct Spread {
+    double iqr_fraction = 0.0;
+    double inlier_fraction = 1.0;
+  };
+  [[nodiscard]] Spread spread() const;
+  /// Why the estimate is not to be trusted, or empty. On outside footage (docs/VIDEO.md) every clip read
+  /// within 2.1 % had an IQR under 4.5 % of the median and 99.6 % of its lengths inliers; the two that read
+  /// -2.3 % and -6.9 % (a hull as bright as the water, 5 px wide, whose tips come and go) had 8-19 % and
+  /// 75-89 %. Flagged past kMaxIqrFraction or under kMinInlierFraction.
+  [[nodiscard]] std::string distrust() const;
+  static constexpr double kMaxIqrFraction = 0.06;
+  static constexpr double kMinInlierFraction = 0.95;
 
  private:
   size_t max_samples_;

@@ -251,6 +251,7 @@ int run_analyze(const std::vector<std::string>& args, std::ostream& out, std::os
     return 1;
   }
   out << format_coverage_table({analysis});
+  if (!analysis.scale_distrust.empty()) err << "warning: analyze: " << analysis.scale_distrust << "\n";
   if (!o.out_dir.empty()) out << "wrote " << o.out_dir << "/coverage.csv and frames.csv\n";
   return 0;
 }
