@@ -32,6 +32,15 @@ std::optional<double> parse_finite_double(std::string_view s) {
   return v;
 }
 
+std::optional<uint64_t> parse_unsigned(std::string_view text) {
+  uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  if (text.empty() || text.front() < '0' || text.front() > '9') return std::nullopt;
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
 std::optional<int64_t> parse_whole_number(std::string_view text) {
   // The grammar is parse_finite_double()'s: the same trimming and '+' rule, then plain digits exactly.
   const std::string_view trimmed = trim_blanks(text);

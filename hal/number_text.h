@@ -18,6 +18,10 @@ std::optional<double> parse_finite_double(std::string_view text);
 /// fraction, an out-of-range value or anything else.
 std::optional<int64_t> parse_whole_number(std::string_view text);
 
+/// Parses plain decimal digits as an unsigned 64-bit number (a trial index, a seed): no sign, no spaces, no
+/// exponent; nullopt for anything else and for a value past 2^64 - 1.
+std::optional<uint64_t> parse_unsigned(std::string_view text);
+
 /// The shortest text that parses back to exactly `value` (e.g. "0.1", "-181", "1e+300").
 std::string format_double(double value);
 

@@ -30,6 +30,17 @@ TEST(NumberText, PlusMustPrecedeTheNumber) {
   EXPECT_EQ(parse_whole_number("+1e3"), 1000);
 }
 
+// Tests the unsigned grammar of trial indices and seeds: plain digits over the whole uint64 range; a sign,
+// a space, an exponent or one past 2^64 - 1 is refused (strtoull read "-1" as 2^64 - 1 and saturated 2^64).
+TEST(NumberText, UnsignedIsPlainDigits) {
+  EXPECT_EQ(parse_unsigned("0"), 0u);
+  EXPECT_EQ(parse_unsigned("007"), 7u);
+  EXPECT_EQ(parse_unsigned("18446744073709551615"), UINT64_MAX);
+  for (const char* bad : {"", "-1", "+1", " 1", "1 ", "1e3", "1.0", "0x10", "18446744073709551616", "abc"}) {
+    EXPECT_FALSE(parse_unsigned(bad).has_value()) << bad;
+  }
+}
+
 // Tests that formatting is shortest and round-trips.
 TEST(NumberText, FormatsShortestRoundTrip) {
   EXPECT_EQ(format_double(0.1), "0.1");

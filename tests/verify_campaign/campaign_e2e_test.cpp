@@ -476,6 +476,14 @@ TEST(CampaignE2e, BadFlagsNameTheFlag) {
   EXPECT_NE(log.find("--jobs"), std::string::npos) << log;
   EXPECT_EQ(run({"verify", kScenario, "--out", temp_dir("bad"), "--confidence", "1.5"}, &log), 2);
   EXPECT_NE(log.find("--confidence"), std::string::npos) << log;
+  for (const char* seed : {"-1", "18446744073709551616"}) {  // strtoull took both (as 2^64 - 1)
+    EXPECT_EQ(run({"verify", kScenario, "--out", temp_dir("bad"), "--seed", seed}, &log), 2) << seed;
+    EXPECT_NE(log.find("--seed: \"" + std::string(seed) + "\" is not a whole number"), std::string::npos)
+        << log;
+    EXPECT_EQ(run({"sil", kScenario, "--trial", seed}, &log), 2) << seed;
+    EXPECT_NE(log.find("--trial: \"" + std::string(seed) + "\" is not a whole number"), std::string::npos)
+        << log;
+  }
   EXPECT_EQ(run({"merge", temp_dir("m"), temp_dir("nothing")}, &log), 1);
   EXPECT_NE(log.find("no campaign.json"), std::string::npos) << log;
 }

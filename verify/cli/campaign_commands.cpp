@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "hal/number_text.h"
 #include "verify/campaign/atomic_write.h"
 #include "verify/campaign/attribution.h"
 #include "verify/campaign/campaign_report.h"
@@ -55,12 +57,13 @@ constexpr const char* kVerifyUsage =
     "3 interrupted, or --max-trials reached undecided.\n";
 
 bool parse_u64(const std::string& flag, const std::string& v, uint64_t& out) {
-  char* end = nullptr;
-  out = std::strtoull(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || v[0] == '-') {
-    std::fprintf(stderr, "flotilla: %s: \"%s\" is not a non-negative integer\n", flag.c_str(), v.c_str());
+  const std::optional<uint64_t> n = hal::parse_unsigned(v);
+  if (!n) {
+    std::fprintf(stderr, "flotilla: %s: \"%s\" is not a whole number from 0 to 2^64 - 1\n", flag.c_str(),
+                 v.c_str());
     return false;
   }
+  out = *n;
   return true;
 }
 

@@ -8,8 +8,10 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "hal/number_text.h"
 #include "verify/sil/figure_script.h"
 #include "verify/sil/fleet_launcher.h"
 #include "verify/sil/mission_scoring.h"
@@ -132,14 +134,13 @@ int run_sil_command(const std::vector<std::string>& args) {
     } else if (a == "--flotillad" && value(flotillad)) {
     } else if (a == "--proposal" && value(proposal_path)) {
     } else if ((a == "--trial" || a == "--seed") && value(v)) {
-      char* end = nullptr;
-      const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0') {
-        std::fprintf(stderr, "flotilla sil: %s: \"%s\" is not a non-negative integer\n", a.c_str(),
+      const std::optional<uint64_t> n = hal::parse_unsigned(v);
+      if (!n) {
+        std::fprintf(stderr, "flotilla sil: %s: \"%s\" is not a whole number from 0 to 2^64 - 1\n", a.c_str(),
                      v.c_str());
         return 2;
       }
-      (a == "--trial" ? trial : seed) = n;
+      (a == "--trial" ? trial : seed) = *n;
     } else if (a == "--no-record") {
       record = false;
     } else if (!a.starts_with("-") && scenario_path.empty()) {
