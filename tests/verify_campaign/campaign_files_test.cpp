@@ -262,6 +262,8 @@ TEST(CampaignParams, ShardParsing) {
   EXPECT_FALSE(parse_shard("2/2", s).ok());
   EXPECT_FALSE(parse_shard("1", s).ok());
   EXPECT_FALSE(parse_shard("-1/2", s).ok());
+  EXPECT_FALSE(parse_shard(" 1/2", s).ok());
+  EXPECT_FALSE(parse_shard("0/18446744073709551616", s).ok());  // strtoull saturated it to 2^64 - 1
   ASSERT_TRUE(parse_shard("1/3", s).ok());
   EXPECT_TRUE(s.owns(4));
   EXPECT_FALSE(s.owns(3));

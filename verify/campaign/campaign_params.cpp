@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "hal/number_text.h"
 #include "verify/campaign/atomic_write.h"
 
 namespace flotilla::verify {
@@ -33,15 +35,12 @@ std::string joined(const std::vector<std::string>& v) {
 
 Status parse_shard(const std::string& text, Shard& out) {
   const size_t slash = text.find('/');
-  char* e1 = nullptr;
-  char* e2 = nullptr;
   if (slash == std::string::npos) return Status::error("--shard: \"" + text + "\" is not I/N");
-  const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
-  const unsigned long long i = std::strtoull(a.c_str(), &e1, 10), n = std::strtoull(b.c_str(), &e2, 10);
-  if (a.empty() || b.empty() || *e1 != '\0' || *e2 != '\0' || a[0] == '-' || b[0] == '-')
-    return Status::error("--shard: \"" + text + "\" is not I/N with non-negative integers");
-  if (n == 0 || i >= n) return Status::error("--shard: \"" + text + "\" needs 0 <= I < N");
-  out = Shard{i, n};
+  const auto i = hal::parse_unsigned(std::string_view(text).substr(0, slash));
+  const auto n = hal::parse_unsigned(std::string_view(text).substr(slash + 1));
+  if (!i || !n) return Status::error("--shard: \"" + text + "\" is not I/N with non-negative integers");
+  if (*n == 0 || *i >= *n) return Status::error("--shard: \"" + text + "\" needs 0 <= I < N");
+  out = Shard{*i, *n};
   return Status();
 }
 

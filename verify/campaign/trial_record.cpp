@@ -12,8 +12,10 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "hal/number_text.h"
 #include "kb/csv.h"
 #include "verify/campaign/atomic_write.h"
 
@@ -58,9 +60,9 @@ bool parse_double(const std::string& t, double& v) {
 // The whole cell as plain decimal digits within uint64 (strtoull took " -1" as 2^64-1, "+5" as 5 and clamped
 // an overflow to 2^64-1: resume would trust such an index).
 bool parse_u64(const std::string& t, uint64_t& v) {
-  if (t.empty() || t[0] < '0' || t[0] > '9') return false;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  return ec == std::errc() && end == t.data() + t.size();
+  const std::optional<uint64_t> n = hal::parse_unsigned(t);
+  if (n) v = *n;
+  return n.has_value();
 }
 
 Status write_all(int fd, const std::string& text, const std::string& path) {
