@@ -58,6 +58,16 @@ class Guidance {
   [[nodiscard]] virtual GuidanceOutput update(const Pose& estimate, const Position& target,
                                               double tolerance_m, double dt_s) = 0;
 
+  /// Computes the command toward a `target` that moves at `target_velocity_mps` (ENU, metres per second),
+  /// so that the vehicle keeps station on it instead of lagging behind it. Laws without a moving-target
+  /// mode keep this default, which ignores the velocity (update()).
+  [[nodiscard]] virtual GuidanceOutput follow(const Pose& estimate, const Position& target,
+                                              const Eigen::Vector3d& target_velocity_mps, double tolerance_m,
+                                              double dt_s) {
+    (void)target_velocity_mps;
+    return update(estimate, target, tolerance_m, dt_s);
+  }
+
   /// The neutral command of this vehicle kind (zero thrust / hover).
   virtual MotionCommand stop_command() const = 0;
 

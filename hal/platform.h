@@ -65,6 +65,14 @@ class Platform {
   /// @param tolerance_m arrival radius in metres.
   virtual MoveStatus move_to(const Position& target, double tolerance_m) = 0;
 
+  /// Like move_to(), for a target that moves at `velocity_mps` (ENU, metres per second; a formation slot):
+  /// a backend whose guidance can match a target's velocity (sim: Guidance::follow) keeps station on it
+  /// instead of lagging behind. Optional: backends without it keep this default, which is move_to().
+  virtual MoveStatus follow(const Position& target, const Eigen::Vector3d& velocity_mps, double tolerance_m) {
+    (void)velocity_mps;
+    return move_to(target, tolerance_m);
+  }
+
   /// Commands the actuators to a safe neutral (zero thrust, rudder centred, hover/brake).
   virtual void stop() = 0;
 

@@ -72,6 +72,14 @@ MoveStatus ReopeningPlatform::move_to(const Position& target, double tolerance_m
   return backend_ ? s : MoveStatus::kError;
 }
 
+MoveStatus ReopeningPlatform::follow(const Position& target, const Eigen::Vector3d& velocity_mps,
+                                     double tolerance_m) {
+  if (!backend_) return MoveStatus::kError;
+  const MoveStatus s = backend_->follow(target, velocity_mps, tolerance_m);
+  drop_if_lost();
+  return backend_ ? s : MoveStatus::kError;
+}
+
 void ReopeningPlatform::stop() {
   if (!backend_) return;
   backend_->stop();

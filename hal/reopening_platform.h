@@ -43,6 +43,8 @@ class ReopeningPlatform final : public Platform {
   void sense(double now_s) override;
   /// Forwards; kError without a backend or if the backend lost a device doing it.
   MoveStatus move_to(const Position& target, double tolerance_m) override;
+  /// Forwards, like move_to().
+  MoveStatus follow(const Position& target, const Eigen::Vector3d& velocity_mps, double tolerance_m) override;
   /// Forwards; nothing without a backend (there is nothing to command).
   void stop() override;
   /// The backend's pose; without one, the last pose a lost backend had (zero before the first build).

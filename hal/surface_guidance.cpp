@@ -18,6 +18,55 @@ void SurfaceGuidance::reset() {
   turn_side_ = 0;
 }
 
+double SurfaceGuidance::committed_error(double heading_error) {
+  // Turning around (target far behind): commit to one turn direction. Near +-pi the sign of the error flips
+  // with heading noise, and a boat that alternates left and right turns never comes about.
+  if (std::abs(heading_error) > kCommitTurnRad) {
+    if (turn_side_ == 0) turn_side_ = heading_error >= 0.0 ? 1 : -1;
+    return turn_side_ * std::abs(heading_error);
+  }
+  if (std::abs(heading_error) < kReleaseTurnRad) turn_side_ = 0;
+  return heading_error;
+}
+
+GuidanceOutput SurfaceGuidance::follow(const Pose& estimate, const Position& target,
+                                       const Eigen::Vector3d& target_velocity_mps, double tolerance_m,
+                                       double dt_s) {
+  const Eigen::Vector2d target_v = target_velocity_mps.head<2>();
+  if (!target_v.allFinite() || target_v.norm() < params_.still_target_mps) {
+    return update(estimate, target, tolerance_m, dt_s);
+  }
+  const double tol = (tolerance_m > 0.0 && std::isfinite(tolerance_m)) ? tolerance_m : 0.0;
+  const Eigen::Vector2d offset = target.head<2>() - estimate.position.head<2>();
+  GuidanceOutput out;
+  out.distance_m = offset.norm();
+  out.arrived = out.distance_m <= tol;
+  // No leg while following: a later update() starts a fresh one from where the boat is.
+  leg_start_.reset();
+  crosstrack_integral_ms_ = 0.0;
+  cross_track_m_ = 0.0;
+  const double cruise = params_.cruise_speed_mps;
+  const double gain_per_s = cruise / std::max(params_.slowdown_radius_m, 1e-3);
+  // Within tolerance only the target's velocity: GPS noise on a pull of a few decimetres would swing the
+  // wanted heading of a slow target from side to side.
+  const double pull_m = std::max(0.0, out.distance_m - tol);
+  Eigen::Vector2d wanted = target_v;
+  if (pull_m > 0.0) wanted += (gain_per_s * pull_m / out.distance_m) * offset;
+  if (wanted.norm() > cruise) wanted *= cruise / wanted.norm();
+  desired_heading_rad_ = std::atan2(wanted.y(), wanted.x());
+  const double heading_error = committed_error(wrap_pi(desired_heading_rad_ - estimate.heading_rad));
+  double yaw_rate = heading_pid_.update(heading_error, dt_s);
+  double speed = wanted.norm() * std::max(0.0, std::cos(heading_error));
+  if (std::abs(heading_error) > kSlowAlignRad) speed = std::max(speed, params_.min_speed_mps);
+  speed = std::clamp(speed, 0.0, cruise);
+  if (params_.min_turn_radius_m > 0.0) {
+    const double max_rate = speed / params_.min_turn_radius_m;
+    yaw_rate = std::clamp(yaw_rate, -max_rate, max_rate);
+  }
+  out.command = SurgeYawCommand{speed, yaw_rate};
+  return out;
+}
+
 GuidanceOutput SurfaceGuidance::update(const Pose& estimate, const Position& target, double tolerance_m,
                                        double dt_s) {
   const bool dt_ok = dt_s > 0.0 && std::isfinite(dt_s);
@@ -66,15 +115,7 @@ GuidanceOutput SurfaceGuidance::update(const Pose& estimate, const Position& tar
   // Boat left of the leg (e > 0) steers right (negative correction).
   desired = wrap_pi(desired - std::atan(params_.crosstrack_ki_per_s * crosstrack_integral_ms_ / lookahead_m));
   desired_heading_rad_ = desired;
-  double heading_error = wrap_pi(desired - estimate.heading_rad);
-  // Turning around (target far behind): commit to one turn direction. Near +-pi the sign of the error flips
-  // with heading noise, and a boat that alternates left and right turns never comes about.
-  if (std::abs(heading_error) > kCommitTurnRad) {
-    if (turn_side_ == 0) turn_side_ = heading_error >= 0.0 ? 1 : -1;
-    heading_error = turn_side_ * std::abs(heading_error);
-  } else if (std::abs(heading_error) < kReleaseTurnRad) {
-    turn_side_ = 0;
-  }
+  const double heading_error = committed_error(wrap_pi(desired - estimate.heading_rad));
 
   double yaw_rate = heading_pid_.update(heading_error, dt_s);
   // Speed schedule: slow near the target and while badly misaligned, but keep steerage way.

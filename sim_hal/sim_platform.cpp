@@ -84,7 +84,11 @@ void SimPlatform::control_update() {
     return;
   }
   const double control_dt = static_cast<double>(control_every_) * config_.step_s;
-  const hal::GuidanceOutput out = guidance_->update(sensors_.estimate(), target_, tolerance_m_, control_dt);
+  const hal::GuidanceOutput out =
+      target_velocity_ ? guidance_->follow(sensors_.estimate(),
+                                           target_ + (sim_time_s() - last_move_call_s_) * *target_velocity_,
+                                           *target_velocity_, tolerance_m_, control_dt)
+                       : guidance_->update(sensors_.estimate(), target_, tolerance_m_, control_dt);
   arrived_ = out.arrived;
   // The guidance was built for this model's kind, so the command type always matches.
   if (Status s = model_->set_command(out.command); !s.ok()) std::abort();
@@ -99,10 +103,19 @@ hal::MoveStatus SimPlatform::move_to(const hal::Position& target, double toleran
   if (!target.allFinite() || !std::isfinite(tolerance_m) || tolerance_m < 0.0) return hal::MoveStatus::kError;
   if (!moving_ || (target - target_).norm() > 0.0 || tolerance_m != tolerance_m_) arrived_ = false;
   target_ = target;
+  target_velocity_.reset();
   tolerance_m_ = tolerance_m;
   moving_ = true;
   last_move_call_s_ = sim_time_s();
   return distance_to(target) <= tolerance_m ? hal::MoveStatus::kArrived : hal::MoveStatus::kMoving;
+}
+
+hal::MoveStatus SimPlatform::follow(const hal::Position& target, const Eigen::Vector3d& velocity_mps,
+                                    double tolerance_m) {
+  if (!velocity_mps.allFinite()) return hal::MoveStatus::kError;
+  const hal::MoveStatus status = move_to(target, tolerance_m);
+  if (status != hal::MoveStatus::kError) target_velocity_ = velocity_mps;
+  return status;
 }
 
 void SimPlatform::stop() {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include "hal/guidance.h"
@@ -36,6 +37,12 @@ class SimPlatform final : public hal::Platform {
   /// within `tolerance_m` (horizontal for surface models, 3-D otherwise), kError for a non-finite target or a
   /// negative/non-finite tolerance (and the previous move goes on), else kMoving.
   hal::MoveStatus move_to(const hal::Position& target, double tolerance_m) override;
+
+  /// move_to() for a target moving at `velocity_mps`: between calls the target is carried along at that
+  /// velocity, and the guidance matches it (hal::Guidance::follow). A non-finite velocity is kError (and the
+  /// previous move goes on).
+  hal::MoveStatus follow(const hal::Position& target, const Eigen::Vector3d& velocity_mps,
+                         double tolerance_m) override;
 
   /// Ends the move and commands neutral at once (boats drift, quadcopters brake to a hover).
   void stop() override;
@@ -74,6 +81,7 @@ class SimPlatform final : public hal::Platform {
   bool moving_ = false;       // a move_to target is active
   bool arrived_ = false;      // the last guidance update reported arrival
   hal::Position target_ = hal::Position::Zero();
+  std::optional<Eigen::Vector3d> target_velocity_;  // set by follow(), cleared by move_to()
   double tolerance_m_ = 0.0;
   double last_move_call_s_ = 0.0;  // virtual time of the last move_to
 };

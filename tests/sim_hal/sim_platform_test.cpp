@@ -233,6 +233,37 @@ TEST(SimPlatform, MoveToRejectsBadInput) {
   EXPECT_EQ(p->status() & hal::kStatusMoving, 0u);
 }
 
+// Tests that follow() of a target moving east at 0.5 m/s, called only every second, keeps the boat with
+// it (the target is carried along between calls), where move_to() to the same points lags metres behind.
+TEST(SimPlatform, FollowKeepsUpWithAMovingTarget) {
+  const Eigen::Vector3d velocity(0.5, 0.0, 0.0);
+  double gap_m[2] = {0.0, 0.0};
+  for (int follow = 0; follow < 2; ++follow) {
+    auto p = make(SimConfig{});
+    p->sense(0.0);
+    for (int i = 0; i <= 60; ++i) {
+      const double t = static_cast<double>(i);
+      p->sense(t);
+      const hal::Position target = hal::Position(2.0, 0.0, 0.0) + t * velocity;
+      if (follow) {
+        EXPECT_NE(p->follow(target, velocity, 1.0), hal::MoveStatus::kError);
+      } else {
+        EXPECT_NE(p->move_to(target, 1.0), hal::MoveStatus::kError);
+      }
+      gap_m[follow] = (target - p->true_pose_now().position).norm();
+    }
+  }
+  EXPECT_LT(gap_m[1], 1.0);
+  EXPECT_GT(gap_m[0], 1.5);
+}
+
+// Tests that follow() refuses a non-finite velocity like a bad target.
+TEST(SimPlatform, FollowRejectsBadVelocity) {
+  auto p = make(SimConfig{});
+  EXPECT_EQ(p->follow({1.0, 0.0, 0.0}, {NAN, 0.0, 0.0}, 1.0), hal::MoveStatus::kError);
+  EXPECT_EQ(p->status() & hal::kStatusMoving, 0u);
+}
+
 // Tests that the status carries kStatusMoving while a move is under way and drops it on stop().
 TEST(SimPlatform, StatusReportsMoving) {
   auto p = make(SimConfig{});
