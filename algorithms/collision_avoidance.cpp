@@ -155,7 +155,7 @@ SteerDecision CollisionAvoider::steer(double now_s, const Eigen::Vector2d& own_m
   }
   out.safe = best_clearance >= -kTiny;
   out.heading_rad = best_rad;
-  if (!out.safe && motion && params_.turn_radius_m > 0) {
+  if (!out.safe && motion && params_.turn_radius_m > 0 && params_.may_stop) {
     const double stop = stop_clearance(own_m, horizon, *motion);
     if (stop > best_clearance + kTiny) {  // no turn is safe, and stopping keeps clearer
       out.detour = true;

@@ -64,6 +64,7 @@ struct CollisionAvoiderParams {
   double turn_radius_m = 0.0;   ///< radius of the vehicle's turns; 0: it takes any heading at once
   double turn_speed_mps = 0.4;  ///< speed it keeps while turning (at least; its own if faster)
   double sample_s = 0.1;        ///< time step of the sampled paths (turn_radius_m > 0)
+  bool may_stop = true;         ///< turn_radius_m > 0: stopping is weighed too (file comment); false: never
 };
 
 /// The vehicle's own motion, for the turning model (CollisionAvoiderParams::turn_radius_m).

@@ -27,6 +27,24 @@ Status read_assign_mode(const AlgorithmArgs& args, SlotAssignMode& out) {
   return Status();
 }
 
+Status read_follow_mode(const AlgorithmArgs& args, SlotFollowMode& out) {
+  auto it = args.find("follow");
+  if (it == args.end()) return Status();
+  if (it->second == "none") {
+    out = SlotFollowMode::kNone;
+  } else if (it->second == "photographer") {
+    out = SlotFollowMode::kPhotographer;
+  } else if (it->second == "all") {
+    out = SlotFollowMode::kAll;
+  } else {
+    return Status::error("follow: \"" + it->second + "\" must be none, photographer or all");
+  }
+  return Status();
+}
+
+// The slot velocity is the formation's change over this time when its inputs move at their velocities.
+constexpr double kSlotVelocityDtS = 1.0;
+
 }  // namespace
 
 Status FormationAlgorithm::make_line(const AlgorithmArgs& args, std::unique_ptr<Algorithm>& out) {
@@ -45,9 +63,11 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
                                 std::unique_ptr<Algorithm>& out) {
   std::unique_ptr<FormationAlgorithm> a(new FormationAlgorithm());
   a->kind_ = kind;
-  if (Status s = check_known_args(args, {"vip", "photographer", "protectors", "buffer", "distance", "assign",
-                                         "hysteresis", "predict_s", "detect_range", "detect_from", "idle",
-                                         "tolerance", "clearance", "turn_radius", "keep_speed"});
+  if (Status s = check_known_args(
+          args, {"vip",           "photographer", "protectors",   "buffer",      "distance",  "assign",
+                 "hysteresis",    "predict_s",    "detect_range", "detect_from", "idle",      "tolerance",
+                 "clearance",     "turn_radius",  "keep_speed",   "follow",      "turn_stop", "settle_vip",
+                 "vip_clearance", "ring_radius",  "hold_standoff"});
       !s.ok()) {
     return s;
   }
@@ -86,9 +106,21 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     a->idle_hold_ = it->second == "hold";
   }
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
+  if (Status s = read_double(args, "hold_standoff", 0.0, kMaxFormationBufferM, a->hold_standoff_m_); !s.ok())
+    return s;
+  if (args.contains("ring_radius")) {
+    double radius = 0;
+    if (Status s = read_double(args, "ring_radius", 0.001, kMaxFormationBufferM, radius); !s.ok()) return s;
+    a->ring_radius_m_ = radius;
+  }
   if (Status s = read_double(args, "clearance", 0.0, 100.0, a->clearance_m_); !s.ok()) return s;
+  double vip_clearance_m = a->clearance_m_;
+  if (Status s = read_double(args, "vip_clearance", 0.0, 100.0, vip_clearance_m); !s.ok()) return s;
   if (Status s = read_double(args, "turn_radius", 0.0, 100.0, a->turn_radius_m_); !s.ok()) return s;
   if (Status s = read_bool(args, "keep_speed", a->keep_speed_); !s.ok()) return s;
+  if (Status s = read_follow_mode(args, a->follow_); !s.ok()) return s;
+  if (Status s = read_bool(args, "turn_stop", a->turn_stop_); !s.ok()) return s;
+  if (Status s = read_bool(args, "settle_vip", a->settle_vip_); !s.ok()) return s;
   if (a->predict_s_ > 0) {
     TrackPredictorParams tp;
     tp.max_predict_s = kMaxPredictS;
@@ -103,7 +135,7 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     const double slot_m = std::min(a->clearance_m_, 0.5 * a->params_.buffer_m);
     const double mate_m = a->turn_radius_m_ > 0 ? a->clearance_m_ : slot_m;
     std::vector<std::string> ids = {vip, photographer};
-    std::vector<double> radii = {a->clearance_m_, a->clearance_m_};
+    std::vector<double> radii = {vip_clearance_m, a->clearance_m_};
     for (const std::string& p : a->protectors_) {
       ids.push_back(p);
       radii.push_back(mate_m);
@@ -113,11 +145,11 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     // collide more (docs/PAPER.md), so there nothing is avoided while settling.
     std::vector<double> settle_radii;
     if (a->turn_radius_m_ > 0) {
-      settle_radii = {a->clearance_m_, 0.0};  // the VIP, the photographer
+      settle_radii = {a->settle_vip_ ? vip_clearance_m : 0.0, 0.0};  // the VIP, the photographer
       settle_radii.resize(ids.size(), kSettleMateFraction * slot_m);
     }
     a->traffic_ = TrafficAvoidance(std::move(ids), std::move(radii), std::move(settle_radii),
-                                   a->turn_radius_m_, a->keep_speed_);
+                                   a->turn_radius_m_, a->keep_speed_, a->turn_stop_);
   }
   a->vip_view_ = FleetView({vip, photographer});
   a->protector_view_ = FleetView(a->protectors_);
@@ -179,8 +211,8 @@ bool FormationAlgorithm::update_protecting(kb::KnowledgeBase& kb, const Eigen::V
 
 void FormationAlgorithm::guard_ring(const Eigen::Vector2d& vip_m) {
   const std::size_t n = protectors_.size();
-  const double radius =
-      std::max(params_.buffer_m, static_cast<double>(n) * params_.buffer_m / (2 * std::numbers::pi));
+  const double radius = ring_radius_m_.value_or(
+      std::max(params_.buffer_m, static_cast<double>(n) * params_.buffer_m / (2 * std::numbers::pi)));
   slots_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double a = 2 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n);
@@ -201,6 +233,34 @@ int FormationAlgorithm::choose_slot(AlgorithmContext& ctx, const Eigen::Vector2d
   auto decided = arbitrate_slot(ctx.agent_id, candidates_, slots_, hysteresis_m_);
   // Failure is only possible on non-finite knowledge; the static slot is the safe fallback.
   return decided.ok() ? decided.value().slot : static_cast<int>(*self_index_);
+}
+
+void FormationAlgorithm::slot_velocities(AlgorithmContext& ctx, const Eigen::Vector2d& vip_m,
+                                         const Eigen::Vector2d& aim_m, bool formed) {
+  slot_velocities_.assign(slots_.size(), Eigen::Vector2d::Zero());
+  if (follow_ == SlotFollowMode::kNone) return;
+  const Eigen::Vector2d vip_v =
+      follow_ == SlotFollowMode::kAll ? vip_view_.velocity_mps(ctx.kb, 0) : Eigen::Vector2d::Zero();
+  if (!formed) {  // the guard ring moves with the VIP
+    slot_velocities_.assign(slots_.size(), vip_v);
+    return;
+  }
+  const Eigen::Vector2d photographer_v = vip_view_.velocity_mps(ctx.kb, 1);
+  auto later = compute_slots(kind_, params_, vip_m + kSlotVelocityDtS * vip_v,
+                             aim_m + kSlotVelocityDtS * photographer_v, slots_.size());
+  if (!later.ok() || later.value().size() != slots_.size()) return;  // degenerate: as still
+  for (std::size_t i = 0; i < slots_.size(); ++i)
+    slot_velocities_[i] = (later.value()[i] - slots_[i]) / kSlotVelocityDtS;
+}
+
+void FormationAlgorithm::move(AlgorithmContext& ctx, const Eigen::Vector2d& target_m,
+                              const Eigen::Vector2d& velocity_mps) {
+  const Eigen::Vector3d target(target_m.x(), target_m.y(), *altitude_m_);
+  if (follow_ == SlotFollowMode::kNone || traffic_.detoured()) {
+    (void)ctx.platform.move_to(target, tolerance_m_);
+  } else {
+    (void)ctx.platform.follow(target, Eigen::Vector3d(velocity_mps.x(), velocity_mps.y(), 0.0), tolerance_m_);
+  }
 }
 
 void FormationAlgorithm::execute(AlgorithmContext& ctx) {
@@ -231,8 +291,10 @@ void FormationAlgorithm::execute(AlgorithmContext& ctx) {
   if (photographer) observe_photographer(ctx, *photographer);
   protecting_ = update_protecting(ctx.kb, *vip, photographer);
   bool formed = false;
+  Eigen::Vector2d aim = Eigen::Vector2d::Zero();
   if (protecting_) {
-    auto slots = compute_slots(kind_, params_, *vip, aim_point(*photographer), protectors_.size());
+    aim = aim_point(*photographer);
+    auto slots = compute_slots(kind_, params_, *vip, aim, protectors_.size());
     if (slots.ok()) {
       slots_ = std::move(slots).value();
       formed = true;
@@ -242,17 +304,28 @@ void FormationAlgorithm::execute(AlgorithmContext& ctx) {
   if (!formed && idle_hold_) {
     // GAMS: a protector stays where it started until it knows whom to block, giving way to traffic (a
     // drifting VIP must not run into a protector holding its start).
-    const Eigen::Vector2d s = traffic_.steer(ctx, own, start_m_->head<2>());
+    // With hold_standoff, a start the VIP's wandering has come near is held farther out, on the bearing the
+    // protector has from the VIP now, so that it backs off before the VIP reaches it.
+    Eigen::Vector2d hold = start_m_->head<2>();
+    if ((hold - *vip).norm() < hold_standoff_m_) {
+      const Eigen::Vector2d away = own - *vip;
+      const Eigen::Vector2d dir =
+          away.norm() > 1e-9 ? Eigen::Vector2d(away.normalized()) : Eigen::Vector2d::UnitX();
+      hold = *vip + hold_standoff_m_ * dir;
+    }
+    const Eigen::Vector2d s = traffic_.steer(ctx, own, hold);
     (void)ctx.platform.move_to(Eigen::Vector3d(s.x(), s.y(), *altitude_m_), tolerance_m_);
     publish(ctx, -1, false);
     return;
   }
   if (!formed) guard_ring(*vip);
+  slot_velocities(ctx, *vip, aim, formed);
 
   const int slot = choose_slot(ctx, own);
   if (slot >= 0) {
-    const Eigen::Vector2d s = traffic_.steer(ctx, own, slots_[static_cast<std::size_t>(slot)]);
-    (void)ctx.platform.move_to(Eigen::Vector3d(s.x(), s.y(), *altitude_m_), tolerance_m_);
+    const auto i = static_cast<std::size_t>(slot);
+    const Eigen::Vector2d s = traffic_.steer(ctx, own, slots_[i]);
+    move(ctx, s, slot_velocities_[i]);
   } else {
     (void)ctx.platform.move_to(pose.position, tolerance_m_);
   }

@@ -19,22 +19,37 @@
 ///   detect_from=team  team (the VIP or any protector) or vip (the VIP only, as in the paper)
 ///   idle=ring         while not protecting: ring (hold the guard ring below) or hold (stay where the
 ///                     algorithm started, as GAMS protectors do until the photographer is known)
+///   ring_radius       m, (0, 10000]: the guard ring's radius (default below)
+///   hold_standoff=0   m, [0, 10000], idle=hold only: a start closer than this to where the VIP is now is
+///                     held this far from the VIP instead, on the protector's present bearing from it
 ///   tolerance=1       m, arrival radius passed to move_to, [0.01, 1000]
 ///   clearance=1.5     m, [0, 100]: keep this far from the VIP and the photographer, and
 ///                     min(clearance, buffer/2) from every other protector (CollisionAvoider,
 ///                     collision_avoidance.h, on the last known positions); 0 turns avoidance off
+///   vip_clearance=clearance  m, [0, 100]: the VIP's disk instead of clearance (only if clearance > 0)
 ///   turn_radius=0     m, [0, 100]: the radius this vehicle turns on (a boat: about 2.5); > 0 makes the
 ///                     avoidance test the turns it can make from its heading instead of straight lines
 ///   keep_speed=0      0/1 (false/true): 1 puts a detour's target as far ahead as the slot is (at least
 ///                     3 m), so a boat whose guidance slows down near its target keeps on a detour the
 ///                     speed it would have going straight (CollisionAvoiderParams::lead_to_goal)
+///   turn_stop=1       0/1, turning model only: 1 lets a boat stop when no turn it can make is safe and
+///                     stopping keeps clearer (CollisionAvoiderParams::may_stop); 0 never stops
+///   settle_vip=1      0/1, turning model only: 1 keeps the VIP's full disk while settling into a slot
+///                     (KeepOut::settle_radius_m); 0 ignores the VIP then, like team-mates without the model
+///   follow=none       none, photographer or all: move to the slot with platform.follow() and the slot's
+///                     velocity, so that guidance which can match a moving target (boats: SurfaceGuidance::
+///                     follow) rides along with it instead of lagging; the velocity is how the slot moves
+///                     when the photographer (all: and the VIP) move at their published velocities
+///                     (agent.{id}.heading, .speed), by differencing the formation over 1 s; none (the
+///                     default) calls move_to() as before. Detours and holding still use move_to().
 ///
 /// Each tick: read the VIP's, the photographer's and the protectors' positions from the KB (this agent's own
 /// from platform.pose()), compute the slots, choose this agent's slot, move_to it (keeping the altitude the
 /// vehicle had when the algorithm started) by a path that steers clear of the other vehicles. While not
 /// protecting (photographer unknown, out of detect_range, or on top of the VIP) protectors hold a GUARD RING
 /// (idle=ring) or their start position (idle=hold). The guard ring:
-/// slot i at angle 2*pi*i/n (from east) on a circle of radius max(buffer, n*buffer/(2*pi)) around the VIP,
+/// slot i at angle 2*pi*i/n (from east) on a circle of radius ring_radius, by default
+/// max(buffer, n*buffer/(2*pi)), around the VIP,
 /// chosen the same way (static or dynamic). If the VIP's position is unknown the protector holds where it is.
 /// Publishes agent.{id}.slot (int, -1 when none) and agent.{id}.protecting (0/1), each written only when it
 /// changes. An agent that is not in the protectors list holds where it is, publishes slot -1 and writes the
@@ -53,6 +68,13 @@
 #include "algorithms/traffic_avoidance.h"
 
 namespace flotilla::algorithms {
+
+/// Whose published velocity moves the slot velocity passed to platform.follow() (argument follow).
+enum class SlotFollowMode {
+  kNone,          ///< move_to(), no velocity
+  kPhotographer,  ///< the photographer's velocity only (the VIP counts as still)
+  kAll,           ///< the photographer's and the VIP's
+};
 
 /// How a protector picks its slot.
 enum class SlotAssignMode {
@@ -89,6 +111,9 @@ class FormationAlgorithm final : public Algorithm {
   Eigen::Vector2d aim_point(const Eigen::Vector2d& photographer_m) const;
   void guard_ring(const Eigen::Vector2d& vip_m);
   int choose_slot(AlgorithmContext& ctx, const Eigen::Vector2d& own_m);
+  void slot_velocities(AlgorithmContext& ctx, const Eigen::Vector2d& vip_m, const Eigen::Vector2d& aim_m,
+                       bool formed);
+  void move(AlgorithmContext& ctx, const Eigen::Vector2d& target_m, const Eigen::Vector2d& velocity_mps);
 
   FormationKind kind_ = FormationKind::kLine;
   FormationParams params_;
@@ -100,9 +125,14 @@ class FormationAlgorithm final : public Algorithm {
   bool idle_hold_ = false;                  // idle=hold
   std::optional<Eigen::Vector3d> start_m_;  // where the algorithm started (idle=hold)
   double tolerance_m_ = 1.0;
+  double hold_standoff_m_ = 0.0;
+  std::optional<double> ring_radius_m_;  // nullopt: max(buffer, n*buffer/(2*pi))
   double clearance_m_ = kDefaultClearanceM;
   double turn_radius_m_ = 0.0;
   bool keep_speed_ = false;
+  SlotFollowMode follow_ = SlotFollowMode::kNone;
+  bool turn_stop_ = true;
+  bool settle_vip_ = true;
   std::vector<std::string> protectors_;
 
   FleetView vip_view_{{}};        // [0] = vip, [1] = photographer
@@ -115,6 +145,7 @@ class FormationAlgorithm final : public Algorithm {
   std::optional<Eigen::Vector3d> hold_m_;  // where to hold when the VIP is unknown or we are not a member
   std::optional<double> altitude_m_;
   std::vector<Eigen::Vector2d> slots_;
+  std::vector<Eigen::Vector2d> slot_velocities_;  // follow != none: metres per second, as slots_
   std::vector<SlotCandidate> candidates_;
   TrafficAvoidance traffic_;
   std::optional<int> published_slot_;

@@ -25,10 +25,11 @@ class TrafficAvoidance {
   /// @p settle_radii_m[i] while settling into a goal (KeepOut::settle_radius_m; missing: 0, not then). A
   /// vehicle that turns on circles of @p turn_radius_m (> 0: a boat) is steered by the paths it can follow
   /// (CollisionAvoiderParams::turn_radius_m), from its own pose. @p lead_to_goal: detour targets as far
-  /// ahead as the goal (CollisionAvoiderParams::lead_to_goal).
+  /// ahead as the goal (CollisionAvoiderParams::lead_to_goal). @p may_stop: a turning vehicle may stop
+  /// when no turn is safe (CollisionAvoiderParams::may_stop).
   TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m,
                    std::vector<double> settle_radii_m = {}, double turn_radius_m = 0.0,
-                   bool lead_to_goal = false);
+                   bool lead_to_goal = false, bool may_stop = true);
   /// Avoids nobody.
   TrafficAvoidance() : TrafficAvoidance({}, {}) {}
 
@@ -36,11 +37,15 @@ class TrafficAvoidance {
   /// of the agents (unknown ones are skipped).
   Eigen::Vector2d steer(AlgorithmContext& ctx, const Eigen::Vector2d& own_m, const Eigen::Vector2d& goal_m);
 
+  /// The last steer() returned a detour (or a stop), not the goal (perhaps pulled onto a disk's rim).
+  bool detoured() const { return detoured_; }
+
  private:
   FleetView view_;
   std::vector<double> radii_m_;
   std::vector<double> settle_radii_m_;
   bool turning_ = false;
+  bool detoured_ = false;
   std::vector<KeepOut> keep_outs_;
   CollisionAvoider avoider_;
 };

@@ -241,5 +241,18 @@ TEST(CollisionAvoider, TurningModelStopsWhenNoTurnIsSafe) {
   EXPECT_EQ(d.target_m, Eigen::Vector2d(0.0, 0.0));
 }
 
+// Tests may_stop=false: in the same spot the boat never stops; it takes the turn that keeps clearest.
+TEST(CollisionAvoider, TurningModelWithoutStopTurnsAnyway) {
+  CollisionAvoiderParams params;
+  params.turn_radius_m = 2.5;
+  params.may_stop = false;
+  CollisionAvoider avoider(params);
+  const KeepOut vip{{1.9, 0.0}, 1.5, {0.0, 0.0}};
+  const SteerDecision d = avoider.steer(0.0, {0.0, 0.0}, {4.0, 0.0}, {vip}, OwnMotion{0.0, 1.0});
+  EXPECT_TRUE(d.detour);
+  EXPECT_FALSE(d.safe);
+  EXPECT_GT((d.target_m - Eigen::Vector2d(0.0, 0.0)).norm(), 1.0);
+}
+
 }  // namespace
 }  // namespace flotilla::algorithms

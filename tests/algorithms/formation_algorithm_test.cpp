@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +43,12 @@ Eigen::Vector2d tick(kb::KnowledgeBase& kb, Protector& p, double now_s = 0.0) {
   return p.platform.target().value_or(Eigen::Vector3d::Zero()).head<2>();
 }
 
+// Publishes agent.ID.heading and .speed as its daemon would (velocity over ground @p v, m/s).
+void put_velocity(kb::KnowledgeBase& kb, const std::string& id, const Eigen::Vector2d& v) {
+  ASSERT_TRUE(kb.set("agent." + id + ".heading", kb::Value(std::atan2(v.y(), v.x()))).ok());
+  ASSERT_TRUE(kb.set("agent." + id + ".speed", kb::Value(v.norm())).ok());
+}
+
 int64_t slot_of(const kb::KnowledgeBase& kb, const std::string& id) {
   return kb.get_int("agent." + id + ".slot").value_or(-99);
 }
@@ -79,6 +86,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", with(formation_args(), "idle", "wander"), "idle"},
                       BadArgsCase{"line", with(formation_args(), "turn_radius", "-1"), "turn_radius"},
                       BadArgsCase{"line", with(formation_args(), "keep_speed", "yes"), "keep_speed"},
+                      BadArgsCase{"line", with(formation_args(), "follow", "yes"), "follow"},
+                      BadArgsCase{"line", with(formation_args(), "turn_stop", "2"), "turn_stop"},
+                      BadArgsCase{"line", with(formation_args(), "settle_vip", "maybe"), "settle_vip"},
+                      BadArgsCase{"line", with(formation_args(), "vip_clearance", "-1"), "vip_clearance"},
+                      BadArgsCase{"line", with(formation_args(), "ring_radius", "0"), "ring_radius"},
+                      BadArgsCase{"line", with(formation_args(), "hold_standoff", "-1"), "hold_standoff"},
                       BadArgsCase{"line", with(formation_args(), "hysteresis", "-1"), "hysteresis"},
                       BadArgsCase{"line", formation_args("p0,p1,p0"), "protectors"},
                       BadArgsCase{"line", formation_args("p0,vip"), "protectors"},
@@ -313,6 +326,88 @@ TEST(FormationAlgorithm, LineSideOrderIsGams) {
   // Looking south, left is east.
   EXPECT_GT(s1.x(), s0.x() + 1.0);
   EXPECT_LT(s2.x(), s0.x() - 1.0);
+}
+
+// Tests vip_clearance: a slot inside the VIP's larger disk is taken on its rim.
+TEST(FormationAlgorithm, VipClearanceWidensOnlyTheVipsDisk) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", {8.0, 0.0});  // slot 0 at (4, 0); the protector settles into it from 1 m away
+  Protector plain{"p0", RecordingPlatform({4.5, 1.0, 0.0}), make("line", formation_args("p0"))};
+  Protector wide{"p0", RecordingPlatform({4.5, 1.0, 0.0}),
+                 make("line", with(formation_args("p0"), "vip_clearance", "4.5"))};
+  EXPECT_LT((tick(kb, plain) - Eigen::Vector2d(4.0, 0.0)).norm(), 1e-9);
+  EXPECT_LT((tick(kb, wide) - Eigen::Vector2d(4.5, 0.0)).norm(), 1e-9);
+}
+
+// Tests ring_radius: the guard ring (before detection, idle=ring) lies on a circle of that radius.
+TEST(FormationAlgorithm, RingRadiusSetsTheGuardRing) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", {40.0, 0.0});
+  Protector p{"p0", RecordingPlatform({6.0, 0.5, 0.0}),
+              make("line", with(with(formation_args(), "detect_range", "10"), "ring_radius", "5"))};
+  EXPECT_LT((tick(kb, p) - Eigen::Vector2d(5.0, 0.0)).norm(), 1e-9);
+  for (const Eigen::Vector2d& slot : static_cast<FormationAlgorithm&>(*p.algorithm).last_slots())
+    EXPECT_NEAR((slot - kVip).norm(), 5.0, 1e-9);
+}
+
+// Tests follow=photographer: the slot is passed to platform.follow() with the velocity it has when the
+// photographer moves at its published velocity (slot 0 of a line is the midpoint: half of it), and the
+// VIP's velocity is left out.
+TEST(FormationAlgorithm, FollowPhotographerPassesTheSlotVelocity) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", kPhotographer);
+  put_velocity(kb, "cam", {0.0, 1.0});
+  put_velocity(kb, "vip", {0.4, 0.0});
+  Protector p{"p0", RecordingPlatform({8.0, 0.0, 0.0}),
+              make("line", with(formation_args("p0"), "follow", "photographer"))};
+  EXPECT_LT((tick(kb, p) - Eigen::Vector2d(10.0, 0.0)).norm(), 1e-9);
+  ASSERT_TRUE(p.platform.velocity().has_value());
+  EXPECT_LT((*p.platform.velocity() - Eigen::Vector3d(0.0, 0.5, 0.0)).norm(), 1e-9);
+}
+
+// Tests follow=all: the VIP's velocity moves the slot too, and a side slot also turns with the sight line.
+TEST(FormationAlgorithm, FollowAllAddsTheVipVelocity) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", kPhotographer);
+  put_velocity(kb, "cam", {0.0, 1.0});
+  put_velocity(kb, "vip", {0.4, 0.0});
+  Protector p0{"p0", RecordingPlatform({8.0, 0.0, 0.0}),
+               make("line", with(formation_args(), "follow", "all"))};
+  tick(kb, p0);
+  ASSERT_TRUE(p0.platform.velocity().has_value());
+  EXPECT_LT((*p0.platform.velocity() - Eigen::Vector3d(0.2, 0.5, 0.0)).norm(), 1e-9);
+  // Slot 1, 2 m off the line: over 1 s the line turns and the slot moves unlike slot 0.
+  Protector p1{"p1", RecordingPlatform({10.0, 3.0, 0.0}),
+               make("line", with(formation_args(), "follow", "all"))};
+  const Eigen::Vector2d slot1 = tick(kb, p1);
+  auto later = compute_slots(FormationKind::kLine, {}, kVip + Eigen::Vector2d(0.4, 0.0),
+                             kPhotographer + Eigen::Vector2d(0.0, 1.0), 3);
+  ASSERT_TRUE(later.ok());
+  ASSERT_TRUE(p1.platform.velocity().has_value());
+  EXPECT_LT((p1.platform.velocity()->head<2>() - (later.value()[1] - slot1)).norm(), 1e-9);
+  EXPECT_GT((p1.platform.velocity()->head<2>() - Eigen::Vector2d(0.2, 0.5)).norm(), 0.05);
+}
+
+// Tests that without follow (the default) the slot goes to move_to(), and that with it a detour does too:
+// a detour target is not a moving slot.
+TEST(FormationAlgorithm, FollowLeavesDefaultsAndDetoursToMoveTo) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", kPhotographer);
+  put_velocity(kb, "cam", {0.0, 1.0});
+  Protector plain{"p0", RecordingPlatform({8.0, 0.0, 0.0}), make("line", formation_args("p0"))};
+  tick(kb, plain);
+  EXPECT_FALSE(plain.platform.velocity().has_value());
+  // slot 0 is at (10, 0) and the VIP in the way, 3 m ahead: a detour.
+  Protector detouring{"p0", RecordingPlatform({-3.0, 0.2, 0.0}),
+                      make("line", with(formation_args("p0"), "follow", "all"))};
+  const Eigen::Vector2d target = tick(kb, detouring);
+  EXPECT_GT((target - Eigen::Vector2d(10.0, 0.0)).norm(), 0.5);
+  EXPECT_FALSE(detouring.platform.velocity().has_value());
 }
 
 }  // namespace
