@@ -64,10 +64,10 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   std::unique_ptr<FormationAlgorithm> a(new FormationAlgorithm());
   a->kind_ = kind;
   if (Status s = check_known_args(
-          args, {"vip",           "photographer", "protectors",   "buffer",      "distance",  "assign",
-                 "hysteresis",    "predict_s",    "detect_range", "detect_from", "idle",      "tolerance",
-                 "clearance",     "turn_radius",  "keep_speed",   "follow",      "turn_stop", "settle_vip",
-                 "vip_clearance", "ring_radius",  "hold_standoff"});
+          args, {"vip",        "photographer",  "protectors",   "buffer",       "distance",      "assign",
+                 "hysteresis", "predict_s",     "detect_range", "detect_from",  "idle",          "tolerance",
+                 "clearance",  "turn_radius",   "keep_speed",   "follow",       "follow_lead_s", "turn_stop",
+                 "settle_vip", "vip_clearance", "ring_radius",  "hold_standoff"});
       !s.ok()) {
     return s;
   }
@@ -119,6 +119,7 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "turn_radius", 0.0, 100.0, a->turn_radius_m_); !s.ok()) return s;
   if (Status s = read_bool(args, "keep_speed", a->keep_speed_); !s.ok()) return s;
   if (Status s = read_follow_mode(args, a->follow_); !s.ok()) return s;
+  if (Status s = read_double(args, "follow_lead_s", 0.0, kMaxPredictS, a->follow_lead_s_); !s.ok()) return s;
   if (Status s = read_bool(args, "turn_stop", a->turn_stop_); !s.ok()) return s;
   if (Status s = read_bool(args, "settle_vip", a->settle_vip_); !s.ok()) return s;
   if (a->predict_s_ > 0) {
@@ -324,8 +325,11 @@ void FormationAlgorithm::execute(AlgorithmContext& ctx) {
   const int slot = choose_slot(ctx, own);
   if (slot >= 0) {
     const auto i = static_cast<std::size_t>(slot);
-    const Eigen::Vector2d s = traffic_.steer(ctx, own, slots_[i]);
-    move(ctx, s, slot_velocities_[i]);
+    // With follow_lead_s the avoidance tests the way to where the slot will be that much later: a boat that
+    // follows a slot (SurfaceGuidance::follow) heads for about slot + velocity x 4 s, not for the slot.
+    const Eigen::Vector2d lead = follow_lead_s_ * slot_velocities_[i];
+    const Eigen::Vector2d s = traffic_.steer(ctx, own, slots_[i] + lead);
+    move(ctx, traffic_.detoured() ? s : Eigen::Vector2d(s - lead), slot_velocities_[i]);
   } else {
     (void)ctx.platform.move_to(pose.position, tolerance_m_);
   }

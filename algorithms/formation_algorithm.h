@@ -42,6 +42,8 @@
 ///                     when the photographer (all: and the VIP) move at their published velocities
 ///                     (agent.{id}.heading, .speed), by differencing the formation over 1 s; none (the
 ///                     default) calls move_to() as before. Detours and holding still use move_to().
+///   follow_lead_s=0   s, [0, 60], with follow: the avoidance tests the way to the slot plus its velocity
+///                     times this (where a following boat heads; SurfaceGuidance: 4 s), not to the slot
 ///
 /// Each tick: read the VIP's, the photographer's and the protectors' positions from the KB (this agent's own
 /// from platform.pose()), compute the slots, choose this agent's slot, move_to it (keeping the altitude the
@@ -131,6 +133,7 @@ class FormationAlgorithm final : public Algorithm {
   double turn_radius_m_ = 0.0;
   bool keep_speed_ = false;
   SlotFollowMode follow_ = SlotFollowMode::kNone;
+  double follow_lead_s_ = 0.0;
   bool turn_stop_ = true;
   bool settle_vip_ = true;
   std::vector<std::string> protectors_;

@@ -87,6 +87,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", with(formation_args(), "turn_radius", "-1"), "turn_radius"},
                       BadArgsCase{"line", with(formation_args(), "keep_speed", "yes"), "keep_speed"},
                       BadArgsCase{"line", with(formation_args(), "follow", "yes"), "follow"},
+                      BadArgsCase{"line", with(formation_args(), "follow_lead_s", "-1"), "follow_lead_s"},
                       BadArgsCase{"line", with(formation_args(), "turn_stop", "2"), "turn_stop"},
                       BadArgsCase{"line", with(formation_args(), "settle_vip", "maybe"), "settle_vip"},
                       BadArgsCase{"line", with(formation_args(), "vip_clearance", "-1"), "vip_clearance"},
@@ -390,6 +391,25 @@ TEST(FormationAlgorithm, FollowAllAddsTheVipVelocity) {
   ASSERT_TRUE(p1.platform.velocity().has_value());
   EXPECT_LT((p1.platform.velocity()->head<2>() - (later.value()[1] - slot1)).norm(), 1e-9);
   EXPECT_GT((p1.platform.velocity()->head<2>() - Eigen::Vector2d(0.2, 0.5)).norm(), 0.05);
+}
+
+// Tests follow_lead_s: the avoidance tests the way to where the slot will be, so a team-mate just beyond the
+// slot, in the way of a following boat, makes a detour (move_to); 1 m from the slot the boat settles into it
+// without the lead.
+TEST(FormationAlgorithm, FollowLeadTestsTheWayAFollowingBoatHeads) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", kPhotographer);
+  put_velocity(kb, "cam", {0.0, 1.0});  // slot 0 at (10, 0) moves north at 0.5 m/s
+  put_location(kb, "p1", {10.0, 1.2});
+  const AlgorithmArgs args = with(formation_args(), "follow", "photographer");
+  Protector plain{"p0", RecordingPlatform({10.0, -1.0, 0.0}), make("line", args)};
+  Protector leading{"p0", RecordingPlatform({10.0, -1.0, 0.0}),
+                    make("line", with(args, "follow_lead_s", "4"))};
+  EXPECT_LT((tick(kb, plain) - Eigen::Vector2d(10.0, 0.0)).norm(), 1e-9);
+  EXPECT_TRUE(plain.platform.velocity().has_value());
+  tick(kb, leading);
+  EXPECT_FALSE(leading.platform.velocity().has_value());
 }
 
 // Tests that without follow (the default) the slot goes to move_to(), and that with it a detour does too:
