@@ -37,7 +37,7 @@ target_link_libraries(fuzz_scenario PRIVATE flotilla_daemon flotilla_warnings)
 
 flotilla_add_fuzzer(fuzz_trials_csv fuzz_trials_csv.cpp ${PROJECT_SOURCE_DIR}/verify/campaign/trial_record.cpp
   ${PROJECT_SOURCE_DIR}/verify/campaign/atomic_write.cpp)
-target_link_libraries(fuzz_trials_csv PRIVATE flotilla_kb flotilla_warnings)
+target_link_libraries(fuzz_trials_csv PRIVATE flotilla_kb flotilla_hal_core flotilla_warnings)
 
 # Hardware protocols (hal/).
 flotilla_add_fuzzer(fuzz_ubx fuzz_ubx.cpp)
