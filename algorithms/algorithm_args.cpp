@@ -81,6 +81,23 @@ Status read_double(const AlgorithmArgs& args, std::string_view name, double min,
   return Status();
 }
 
+Status read_choice(const AlgorithmArgs& args, std::string_view name,
+                   std::initializer_list<std::string_view> choices, size_t& index) {
+  auto it = args.find(std::string(name));
+  if (it == args.end()) return Status();
+  std::string allowed;
+  size_t i = 0;
+  for (std::string_view c : choices) {
+    if (c == it->second) {
+      index = i;
+      return Status();
+    }
+    allowed += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + std::string(c);
+    ++i;
+  }
+  return Status::error(std::string(name) + ": \"" + it->second + "\" must be " + allowed);
+}
+
 Status read_bool(const AlgorithmArgs& args, std::string_view name, bool& out) {
   auto it = args.find(name);
   if (it == args.end()) return Status();

@@ -18,6 +18,11 @@ Status check_known_args(const AlgorithmArgs& args, std::initializer_list<std::st
 /// Reads a number argument if present; fails on a non-number or one outside [min, max].
 Status read_double(const AlgorithmArgs& args, std::string_view name, double min, double max, double& out);
 
+/// Reads one of `choices` if present, setting `index` to its position in them; fails naming them all
+/// ("must be a, b or c") on anything else.
+Status read_choice(const AlgorithmArgs& args, std::string_view name,
+                   std::initializer_list<std::string_view> choices, size_t& index);
+
 /// Reads true|false if present.
 Status read_bool(const AlgorithmArgs& args, std::string_view name, bool& out);
 

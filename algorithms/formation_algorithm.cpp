@@ -14,34 +14,6 @@ constexpr double kMaxDetectRangeM = 1e6;
 // While settling into a slot, a team-mate keeps this fraction of its keep-out disk (turning model only).
 constexpr double kSettleMateFraction = 0.8;
 
-Status read_assign_mode(const AlgorithmArgs& args, SlotAssignMode& out) {
-  auto it = args.find("assign");
-  if (it == args.end()) return Status();
-  if (it->second == "static") {
-    out = SlotAssignMode::kStatic;
-  } else if (it->second == "dynamic") {
-    out = SlotAssignMode::kDynamic;
-  } else {
-    return Status::error("assign: \"" + it->second + "\" must be static or dynamic");
-  }
-  return Status();
-}
-
-Status read_follow_mode(const AlgorithmArgs& args, SlotFollowMode& out) {
-  auto it = args.find("follow");
-  if (it == args.end()) return Status();
-  if (it->second == "none") {
-    out = SlotFollowMode::kNone;
-  } else if (it->second == "photographer") {
-    out = SlotFollowMode::kPhotographer;
-  } else if (it->second == "all") {
-    out = SlotFollowMode::kAll;
-  } else {
-    return Status::error("follow: \"" + it->second + "\" must be none, photographer or all");
-  }
-  return Status();
-}
-
 // The slot velocity is the formation's change over this time when its inputs move at their velocities.
 constexpr double kSlotVelocityDtS = 1.0;
 
@@ -87,7 +59,9 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "buffer", 0.001, kMaxFormationBufferM, a->params_.buffer_m); !s.ok())
     return s;
   if (Status s = read_double(args, "distance", 0.0, 0.999, a->params_.distance_fraction); !s.ok()) return s;
-  if (Status s = read_assign_mode(args, a->assign_); !s.ok()) return s;
+  size_t choice = a->assign_ == SlotAssignMode::kStatic ? 0 : 1;
+  if (Status s = read_choice(args, "assign", {"static", "dynamic"}, choice); !s.ok()) return s;
+  a->assign_ = choice == 0 ? SlotAssignMode::kStatic : SlotAssignMode::kDynamic;
   if (Status s = read_double(args, "hysteresis", 0.0, 1000.0, a->hysteresis_m_); !s.ok()) return s;
   if (Status s = read_double(args, "predict_s", 0.0, kMaxPredictS, a->predict_s_); !s.ok()) return s;
   if (args.contains("detect_range")) {
@@ -95,16 +69,12 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     if (Status s = read_double(args, "detect_range", 0.001, kMaxDetectRangeM, range); !s.ok()) return s;
     a->detect_range_m_ = range;
   }
-  if (auto it = args.find("detect_from"); it != args.end()) {
-    if (it->second != "team" && it->second != "vip")
-      return Status::error("detect_from: \"" + it->second + "\" must be team or vip");
-    a->detect_from_vip_only_ = it->second == "vip";
-  }
-  if (auto it = args.find("idle"); it != args.end()) {
-    if (it->second != "ring" && it->second != "hold")
-      return Status::error("idle: \"" + it->second + "\" must be ring or hold");
-    a->idle_hold_ = it->second == "hold";
-  }
+  choice = a->detect_from_vip_only_ ? 1 : 0;
+  if (Status s = read_choice(args, "detect_from", {"team", "vip"}, choice); !s.ok()) return s;
+  a->detect_from_vip_only_ = choice == 1;
+  choice = a->idle_hold_ ? 1 : 0;
+  if (Status s = read_choice(args, "idle", {"ring", "hold"}, choice); !s.ok()) return s;
+  a->idle_hold_ = choice == 1;
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "hold_standoff", 0.0, kMaxFormationBufferM, a->hold_standoff_m_); !s.ok())
     return s;
@@ -118,7 +88,9 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "vip_clearance", 0.0, 100.0, vip_clearance_m); !s.ok()) return s;
   if (Status s = read_double(args, "turn_radius", 0.0, 100.0, a->turn_radius_m_); !s.ok()) return s;
   if (Status s = read_bool(args, "keep_speed", a->keep_speed_); !s.ok()) return s;
-  if (Status s = read_follow_mode(args, a->follow_); !s.ok()) return s;
+  choice = static_cast<size_t>(a->follow_);
+  if (Status s = read_choice(args, "follow", {"none", "photographer", "all"}, choice); !s.ok()) return s;
+  a->follow_ = static_cast<SlotFollowMode>(choice);  // listed in the enum's order
   if (Status s = read_double(args, "follow_lead_s", 0.0, kMaxPredictS, a->follow_lead_s_); !s.ok()) return s;
   if (Status s = read_bool(args, "turn_stop", a->turn_stop_); !s.ok()) return s;
   if (Status s = read_bool(args, "settle_vip", a->settle_vip_); !s.ok()) return s;

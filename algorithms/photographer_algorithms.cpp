@@ -11,19 +11,6 @@
 namespace flotilla::algorithms {
 namespace {
 
-Status read_direction(const AlgorithmArgs& args, bool& clockwise) {
-  auto it = args.find("direction");
-  if (it == args.end()) return Status();
-  if (it->second == "cw") {
-    clockwise = true;
-  } else if (it->second == "ccw") {
-    clockwise = false;
-  } else {
-    return Status::error("direction: \"" + it->second + "\" must be cw or ccw");
-  }
-  return Status();
-}
-
 // Reads avoid=ID,... (default @p fallback) and clearance=1.5 into the photographer's traffic avoidance.
 Status read_avoidance(const AlgorithmArgs& args, std::vector<std::string> fallback, TrafficAvoidance& out) {
   std::vector<std::string> ids = std::move(fallback);
@@ -57,7 +44,9 @@ Status StalkAlgorithm::make(const AlgorithmArgs& args, std::unique_ptr<Algorithm
   if (Status s = read_agent_id(args, "vip", vip); !s.ok()) return s;
   if (Status s = read_double(args, "camera_range", 0.1, 10000.0, a->camera_range_m_); !s.ok()) return s;
   if (Status s = read_double(args, "speed", 0.01, 100.0, a->speed_mps_); !s.ok()) return s;
-  if (Status s = read_direction(args, a->clockwise_); !s.ok()) return s;
+  size_t direction = a->clockwise_ ? 0 : 1;
+  if (Status s = read_choice(args, "direction", {"cw", "ccw"}, direction); !s.ok()) return s;
+  a->clockwise_ = direction == 0;
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
   if (Status s = read_avoidance(args, {vip}, a->traffic_); !s.ok()) return s;
   a->vip_view_ = FleetView({vip});

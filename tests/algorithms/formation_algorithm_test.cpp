@@ -98,6 +98,16 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", formation_args("p0,vip"), "protectors"},
                       BadArgsCase{"line", with(formation_args(), "photographer", "vip"), "photographer"}));
 
+// Tests the message of a word argument (read_choice): the value and every allowed word, in order.
+TEST(FormationAlgorithm, WordArgumentsNameTheirChoices) {
+  std::unique_ptr<Algorithm> a;
+  Status s = FormationAlgorithm::make_line(with(formation_args(), "assign", "greedy"), a);
+  EXPECT_EQ(s.message(), "assign: \"greedy\" must be static or dynamic");
+  s = FormationAlgorithm::make_line(with(formation_args(), "follow", "yes"), a);
+  EXPECT_EQ(s.message(), "follow: \"yes\" must be none, photographer or all");
+  ASSERT_TRUE(FormationAlgorithm::make_line(with(formation_args(), "idle", "hold"), a).ok());
+}
+
 // Tests that check_member() names the protectors argument for an agent not in the list.
 TEST(FormationAlgorithm, CheckMemberRefusesOutsider) {
   std::unique_ptr<Algorithm> a;
