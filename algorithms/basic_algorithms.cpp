@@ -1,6 +1,7 @@
 #include "algorithms/basic_algorithms.h"
 
 #include "algorithms/algorithm_args.h"
+#include "algorithms/fleet_view.h"
 
 namespace flotilla::algorithms {
 
@@ -12,9 +13,26 @@ Status NullAlgorithm::make(const AlgorithmArgs& args, std::unique_ptr<Algorithm>
 
 Status HoldAlgorithm::make(const AlgorithmArgs& args, std::unique_ptr<Algorithm>& out) {
   auto a = std::make_unique<HoldAlgorithm>();
-  if (Status s = check_known_args(args, {"position", "tolerance"}); !s.ok()) return s;
+  if (Status s = check_known_args(args, {"position", "tolerance", "avoid", "clearance", "turn_radius"});
+      !s.ok())
+    return s;
   if (Status s = read_point(args, "position", a->target_, a->has_target_); !s.ok()) return s;
   if (Status s = read_double(args, "tolerance", 0.01, 1000, a->tolerance_m_); !s.ok()) return s;
+  std::vector<std::string> ids;
+  if (args.contains("avoid")) {
+    if (Status s = read_agent_ids(args, "avoid", ids); !s.ok()) return s;
+  } else if (args.contains("clearance") || args.contains("turn_radius")) {
+    return Status::error(std::string(args.contains("clearance") ? "clearance" : "turn_radius") +
+                         ": only with avoid=ID,... (whom to give way to)");
+  }
+  double clearance = kDefaultClearanceM, turn_radius = 0.0;
+  if (Status s = read_double(args, "clearance", 0.001, 100.0, clearance); !s.ok()) return s;
+  if (Status s = read_double(args, "turn_radius", 0.0, 100.0, turn_radius); !s.ok()) return s;
+  if (!ids.empty()) {
+    a->avoiding_ = true;
+    std::vector<double> radii(ids.size(), clearance);
+    a->traffic_ = TrafficAvoidance(std::move(ids), radii, radii, turn_radius);
+  }
   out = std::move(a);
   return Status();
 }
@@ -24,7 +42,19 @@ void HoldAlgorithm::execute(AlgorithmContext& ctx) {
     target_ = ctx.platform.pose().position;
     has_target_ = true;
   }
-  (void)ctx.platform.move_to(target_, tolerance_m_);
+  if (!avoiding_) {
+    (void)ctx.platform.move_to(target_, tolerance_m_);
+    return;
+  }
+  // Give way by waiting, never by dodging: measured, a VIP that took the avoider's detours ran into the
+  // protectors forming round it (docs/PAPER.md, "A VIP that gives way").
+  const hal::Pose pose = ctx.platform.pose();
+  const Eigen::Vector2d way = traffic_.steer(ctx, pose.position.head<2>(), target_.head<2>());
+  if (traffic_.detoured()) {
+    (void)ctx.platform.move_to(pose.position, tolerance_m_);
+  } else {
+    (void)ctx.platform.move_to(Eigen::Vector3d(way.x(), way.y(), target_.z()), tolerance_m_);
+  }
 }
 
 Status WaypointsAlgorithm::make(const AlgorithmArgs& args, std::unique_ptr<Algorithm>& out) {

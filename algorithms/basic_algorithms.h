@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "algorithms/algorithm.h"
+#include "algorithms/traffic_avoidance.h"
 
 namespace flotilla::algorithms {
 
@@ -16,7 +17,13 @@ class NullAlgorithm final : public Algorithm {
 };
 
 /// "hold": keeps the vehicle at `position=x,y[,z]` (default: where it was when hold started),
-/// within `tolerance` metres (default 1).
+/// within `tolerance` metres (default 1). With `avoid=A,B,...` it gives way to those agents by waiting:
+/// while the way back to the position is not clear of them (TrafficAvoidance, traffic_avoidance.h:
+/// keep-out disks of `clearance` metres, default 1.5, (0, 100], kept also near the position, since a
+/// holding vehicle is always settling) it stops where it is instead of going on or dodging. With
+/// `turn_radius` > 0 (metres, [0, 100]; a boat: its turning circle) the way tested is the turn it would
+/// make. A boat holding station draws loops round its position; one that waits does not run them into the
+/// boats forming round it.
 class HoldAlgorithm final : public Algorithm {
  public:
   static Status make(const AlgorithmArgs& args, std::unique_ptr<Algorithm>& out);
@@ -27,6 +34,8 @@ class HoldAlgorithm final : public Algorithm {
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   bool has_target_ = false;
   double tolerance_m_ = 1.0;
+  bool avoiding_ = false;
+  TrafficAvoidance traffic_;
 };
 
 /// "waypoints": visits `points=x,y;x,y;...` in order within `tolerance` metres (default 1.5), then holds the

@@ -12,3 +12,4 @@ flotilla_add_test(photographer_algorithms_test SOURCES photographer_algorithms_t
 flotilla_add_test(paparazzi_scenario_test SOURCES paparazzi_scenario_test.cpp
                   LIBS flotilla_algorithms flotilla_sim_hal)
 flotilla_add_test(fleet_view_test SOURCES fleet_view_test.cpp LIBS flotilla_algorithms)
+flotilla_add_test(hold_algorithm_test SOURCES hold_algorithm_test.cpp LIBS flotilla_algorithms)
