@@ -28,11 +28,8 @@ Status HoldAlgorithm::make(const AlgorithmArgs& args, std::unique_ptr<Algorithm>
   double clearance = kDefaultClearanceM, turn_radius = 0.0;
   if (Status s = read_double(args, "clearance", 0.001, 100.0, clearance); !s.ok()) return s;
   if (Status s = read_double(args, "turn_radius", 0.0, 100.0, turn_radius); !s.ok()) return s;
-  if (!ids.empty()) {
-    a->avoiding_ = true;
-    std::vector<double> radii(ids.size(), clearance);
-    a->traffic_ = TrafficAvoidance(std::move(ids), radii, radii, turn_radius);
-  }
+  std::vector<double> radii(ids.size(), clearance);
+  a->traffic_ = TrafficAvoidance(std::move(ids), radii, radii, turn_radius);
   out = std::move(a);
   return Status();
 }
@@ -42,12 +39,9 @@ void HoldAlgorithm::execute(AlgorithmContext& ctx) {
     target_ = ctx.platform.pose().position;
     has_target_ = true;
   }
-  if (!avoiding_) {
-    (void)ctx.platform.move_to(target_, tolerance_m_);
-    return;
-  }
   // Give way by waiting, never by dodging: measured, a VIP that took the avoider's detours ran into the
-  // protectors forming round it (docs/PAPER.md, "A VIP that gives way").
+  // protectors forming round it (docs/PAPER.md, "A VIP that gives way"). With nobody to avoid, steer()
+  // returns the position itself.
   const hal::Pose pose = ctx.platform.pose();
   const Eigen::Vector2d way = traffic_.steer(ctx, pose.position.head<2>(), target_.head<2>());
   if (traffic_.detoured()) {

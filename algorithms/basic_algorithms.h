@@ -34,8 +34,7 @@ class HoldAlgorithm final : public Algorithm {
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   bool has_target_ = false;
   double tolerance_m_ = 1.0;
-  bool avoiding_ = false;
-  TrafficAvoidance traffic_;
+  TrafficAvoidance traffic_;  // avoids nobody without avoid=
 };
 
 /// "waypoints": visits `points=x,y;x,y;...` in order within `tolerance` metres (default 1.5), then holds the
