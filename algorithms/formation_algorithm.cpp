@@ -11,8 +11,6 @@ namespace {
 
 constexpr double kMaxPredictS = 60.0;
 constexpr double kMaxDetectRangeM = 1e6;
-// While settling into a slot, a team-mate keeps this fraction of its keep-out disk (turning model only).
-constexpr double kSettleMateFraction = 0.8;
 
 // The slot velocity is the formation's change over this time when its inputs move at their velocities.
 constexpr double kSlotVelocityDtS = 1.0;
@@ -36,10 +34,10 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   std::unique_ptr<FormationAlgorithm> a(new FormationAlgorithm());
   a->kind_ = kind;
   if (Status s = check_known_args(
-          args, {"vip",        "photographer",  "protectors",   "buffer",       "distance",      "assign",
-                 "hysteresis", "predict_s",     "detect_range", "detect_from",  "idle",          "tolerance",
-                 "clearance",  "turn_radius",   "keep_speed",   "follow",       "follow_lead_s", "turn_stop",
-                 "settle_vip", "vip_clearance", "ring_radius",  "hold_standoff"});
+          args, {"vip",        "photographer",  "protectors",   "buffer",        "distance",      "assign",
+                 "hysteresis", "predict_s",     "detect_range", "detect_from",   "idle",          "tolerance",
+                 "clearance",  "turn_radius",   "keep_speed",   "follow",        "follow_lead_s", "turn_stop",
+                 "settle_vip", "vip_clearance", "ring_radius",  "hold_standoff", "settle_mates"});
       !s.ok()) {
     return s;
   }
@@ -94,6 +92,7 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "follow_lead_s", 0.0, kMaxPredictS, a->follow_lead_s_); !s.ok()) return s;
   if (Status s = read_bool(args, "turn_stop", a->turn_stop_); !s.ok()) return s;
   if (Status s = read_bool(args, "settle_vip", a->settle_vip_); !s.ok()) return s;
+  if (Status s = read_double(args, "settle_mates", 0.01, 1.0, a->settle_mates_); !s.ok()) return s;
   if (a->predict_s_ > 0) {
     TrackPredictorParams tp;
     tp.max_predict_s = kMaxPredictS;
@@ -119,7 +118,7 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     std::vector<double> settle_radii;
     if (a->turn_radius_m_ > 0) {
       settle_radii = {a->settle_vip_ ? vip_clearance_m : 0.0, 0.0};  // the VIP, the photographer
-      settle_radii.resize(ids.size(), kSettleMateFraction * slot_m);
+      settle_radii.resize(ids.size(), a->settle_mates_ * slot_m);
     }
     a->traffic_ = TrafficAvoidance(std::move(ids), std::move(radii), std::move(settle_radii),
                                    a->turn_radius_m_, a->keep_speed_, a->turn_stop_);

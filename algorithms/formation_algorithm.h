@@ -36,6 +36,9 @@
 ///                     stopping keeps clearer (CollisionAvoiderParams::may_stop); 0 never stops
 ///   settle_vip=1      0/1, turning model only: 1 keeps the VIP's full disk while settling into a slot
 ///                     (KeepOut::settle_radius_m); 0 ignores the VIP then, like team-mates without the model
+///   settle_mates=0.8  fraction, [0.01, 1], turning model only: while settling into a slot a team-mate's
+///                     disk is this fraction of min(clearance, buffer/2) (1: half the slot spacing, so that a
+///                     neighbour in its slot still never covers ours)
 ///   follow=none       none, photographer or all: move to the slot with platform.follow() and the slot's
 ///                     velocity, so that guidance which can match a moving target (boats: SurfaceGuidance::
 ///                     follow) rides along with it instead of lagging; the velocity is how the slot moves
@@ -77,6 +80,9 @@ enum class SlotFollowMode {
   kPhotographer,  ///< the photographer's velocity only (the VIP counts as still)
   kAll,           ///< the photographer's and the VIP's
 };
+
+/// While settling into a slot, a team-mate keeps this fraction of its keep-out disk (argument settle_mates).
+inline constexpr double kDefaultSettleMates = 0.8;
 
 /// How a protector picks its slot.
 enum class SlotAssignMode {
@@ -136,6 +142,7 @@ class FormationAlgorithm final : public Algorithm {
   double follow_lead_s_ = 0.0;
   bool turn_stop_ = true;
   bool settle_vip_ = true;
+  double settle_mates_ = kDefaultSettleMates;
   std::vector<std::string> protectors_;
 
   FleetView vip_view_{{}};        // [0] = vip, [1] = photographer

@@ -90,6 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", with(formation_args(), "follow_lead_s", "-1"), "follow_lead_s"},
                       BadArgsCase{"line", with(formation_args(), "turn_stop", "2"), "turn_stop"},
                       BadArgsCase{"line", with(formation_args(), "settle_vip", "maybe"), "settle_vip"},
+                      BadArgsCase{"line", with(formation_args(), "settle_mates", "1.2"), "settle_mates"},
+                      BadArgsCase{"line", with(formation_args(), "settle_mates", "0"), "settle_mates"},
                       BadArgsCase{"line", with(formation_args(), "vip_clearance", "-1"), "vip_clearance"},
                       BadArgsCase{"line", with(formation_args(), "ring_radius", "0"), "ring_radius"},
                       BadArgsCase{"line", with(formation_args(), "hold_standoff", "-1"), "hold_standoff"},
@@ -349,6 +351,26 @@ TEST(FormationAlgorithm, VipClearanceWidensOnlyTheVipsDisk) {
                  make("line", with(formation_args("p0"), "vip_clearance", "4.5"))};
   EXPECT_LT((tick(kb, plain) - Eigen::Vector2d(4.0, 0.0)).norm(), 1e-9);
   EXPECT_LT((tick(kb, wide) - Eigen::Vector2d(4.5, 0.0)).norm(), 1e-9);
+}
+
+// Tests settle_mates (turning model): the team-mate's disk while settling into a slot, as a fraction of
+// min(clearance, buffer/2) = 1 m. A mate 0.9 m from the slot leaves it free with the default 0.8 (0.8 m),
+// not with 1 (1 m); one 0.5 m from it is kept clear of with 0.8, not with 0.4.
+TEST(FormationAlgorithm, SettleMatesSetsTheTeamMatesDiskWhileSettling) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", {8.0, 0.0});  // slot 0 at (4, 0), 1.5 m ahead: settling
+  const Eigen::Vector2d slot(4.0, 0.0);
+  const AlgorithmArgs args = with(formation_args("p0,p1"), "turn_radius", "1.5");
+  auto target = [&](const Eigen::Vector2d& mate, const AlgorithmArgs& a) {
+    put_location(kb, "p1", mate);
+    Protector p{"p0", RecordingPlatform({2.5, 0.0, 0.0}), make("line", a)};
+    return tick(kb, p);
+  };
+  EXPECT_LT((target({4.3, 0.85}, args) - slot).norm(), 1e-9);
+  EXPECT_GT((target({4.3, 0.85}, with(args, "settle_mates", "1")) - slot).norm(), 0.05);
+  EXPECT_GT((target({4.0, 0.5}, args) - slot).norm(), 0.05);
+  EXPECT_LT((target({4.0, 0.5}, with(args, "settle_mates", "0.4")) - slot).norm(), 1e-9);
 }
 
 // Tests ring_radius: the guard ring (before detection, idle=ring) lies on a circle of that radius.
