@@ -1,5 +1,6 @@
 # flotilla_geometry: pure geometry of the Paparazzi problem (formation slots, line of sight, assignment,
-# track prediction, mission outcome). No knowledge-base dependency; links Eigen and libccd only.
+# track prediction, mission outcome, collision avoidance, station keeping). No knowledge-base dependency;
+# links Eigen and libccd only.
 add_library(flotilla_geometry STATIC
   ccd_intersection.cpp
   collision_avoidance.cpp
@@ -7,6 +8,7 @@ add_library(flotilla_geometry STATIC
   hungarian.cpp
   line_of_sight.cpp
   mission_outcome.cpp
+  station_keeping.cpp
   track_predictor.cpp
 )
 target_include_directories(flotilla_geometry PUBLIC ${PROJECT_SOURCE_DIR})

@@ -25,11 +25,13 @@ Status HoldAlgorithm::make(const AlgorithmArgs& args, std::unique_ptr<Algorithm>
     return Status::error(std::string(args.contains("clearance") ? "clearance" : "turn_radius") +
                          ": only with avoid=ID,... (whom to give way to)");
   }
-  double clearance = kDefaultClearanceM, turn_radius = 0.0;
+  double clearance = kDefaultClearanceM;
+  CollisionAvoiderParams avoider;
   if (Status s = read_double(args, "clearance", 0.001, 100.0, clearance); !s.ok()) return s;
-  if (Status s = read_double(args, "turn_radius", 0.0, 100.0, turn_radius); !s.ok()) return s;
-  std::vector<double> radii(ids.size(), clearance);
-  a->traffic_ = TrafficAvoidance(std::move(ids), radii, radii, turn_radius);
+  if (Status s = read_double(args, "turn_radius", 0.0, 100.0, avoider.turn_radius_m); !s.ok()) return s;
+  std::vector<AvoidedAgent> agents;
+  for (std::string& id : ids) agents.push_back({std::move(id), clearance, clearance});
+  a->traffic_ = TrafficAvoidance(std::move(agents), avoider);
   out = std::move(a);
   return Status();
 }

@@ -28,12 +28,14 @@ double closest_approach(const Eigen::Vector2d& p, const Eigen::Vector2d& w, cons
   return (p + t * rel_v).norm();
 }
 
-// Worst (closest approach - radius), capped at 0, of a path sampled every dt_s (path[k] at k * dt_s).
+// Worst (closest approach - radius), capped at 0, of a path sampled every dt_s (path[k] at k * dt_s), each
+// keep-out over its own horizon_s.
 double sampled_clearance(const std::vector<Eigen::Vector2d>& path, double dt_s,
                          const std::vector<KeepOut>& keep_outs) {
   double clearance = 0.0;
   for (const KeepOut& o : keep_outs) {
-    for (std::size_t k = 0; k < path.size(); ++k) {
+    const auto samples = std::min(path.size(), static_cast<std::size_t>(std::ceil(o.horizon_s / dt_s)) + 1);
+    for (std::size_t k = 0; k < samples; ++k) {
       const Eigen::Vector2d obstacle = o.centre_m + (static_cast<double>(k) * dt_s) * o.velocity_mps;
       clearance = std::min(clearance, (path[k] - obstacle).norm() - o.radius_m);
     }
@@ -51,7 +53,7 @@ double CollisionAvoider::path_clearance(const Eigen::Vector2d& own_m, double rad
     double clearance = 0.0;
     for (const KeepOut& o : considered_)
       clearance = std::min(clearance,
-                           closest_approach(o.centre_m - own_m, o.velocity_mps, v, horizon_s) - o.radius_m);
+                           closest_approach(o.centre_m - own_m, o.velocity_mps, v, o.horizon_s) - o.radius_m);
     return clearance;
   }
   // Turn the short way at turn speed / radius until pointing along rad, then straight on at speed.
@@ -112,6 +114,9 @@ SteerDecision CollisionAvoider::steer(double now_s, const Eigen::Vector2d& own_m
   const double distance = to_goal.norm();
   if (distance < kTiny) return out;
   const bool settling = distance < params_.settle_m;
+  const double speed = std::max(params_.speed_mps, 0.1);
+  const double to_goal_s = distance / speed + params_.stopping_s;
+  double horizon = 0.0;  // the longest of the considered keep-outs' horizons
   considered_.clear();
   for (const KeepOut& k : keep_outs) {
     if (!usable(k)) continue;
@@ -120,13 +125,16 @@ SteerDecision CollisionAvoider::steer(double now_s, const Eigen::Vector2d& own_m
     } else if (k.settle_radius_m > 0 && std::isfinite(k.settle_radius_m)) {
       considered_.push_back(k);
       considered_.back().radius_m = std::min(k.radius_m, k.settle_radius_m);
+    } else {
+      continue;
     }
+    double& h = considered_.back().horizon_s;
+    h = std::min(h > 0 && std::isfinite(h) ? h : params_.horizon_s, to_goal_s);
+    horizon = std::max(horizon, h);
   }
   if (considered_.empty()) return out;
   const double goal_rad = std::atan2(to_goal.y(), to_goal.x());
   out.heading_rad = goal_rad;
-  const double speed = std::max(params_.speed_mps, 0.1);
-  const double horizon = std::min(params_.horizon_s, distance / speed + params_.stopping_s);
   const bool remember = last_ && now_s - last_->time_s <= params_.memory_s;
 
   // 2-3. Fan out from the goal bearing; lexicographic choice: safety (worst clearance, capped at 0), then

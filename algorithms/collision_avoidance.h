@@ -14,8 +14,8 @@
 ///     collisions), but a goal near the VIP is no reason to run into it;
 ///  2. tries headings fanned out from the bearing to the goal (0, +-step, +-2 step, ... +-180 degrees) at
 ///     `speed_mps`, and for each computes the closest approach to every obstacle over the time to the goal
-///     plus `stopping_s` of coasting (at most `horizon_s`), both moving in straight lines. A heading is SAFE
-///     if no obstacle comes closer than its radius;
+///     plus `stopping_s` of coasting (at most `horizon_s`, or that disk's own KeepOut::horizon_s), both
+///     moving in straight lines. A heading is SAFE if no obstacle comes closer than its radius;
 ///  3. picks the safe heading of least cost: its angle off the goal bearing plus `turn_cost` times its
 ///     change from the heading chosen last tick (hysteresis: GPS noise must not flip the detour from one
 ///     side to the other). A heading dead on the goal that is safe means no detour: the goal itself is
@@ -48,6 +48,9 @@ struct KeepOut {
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< its velocity, if known
   /// Closest allowed approach while settling (within settle_m of the goal); 0: not avoided then.
   double settle_radius_m = 0.0;
+  /// Look this far ahead for this one, seconds (0: CollisionAvoiderParams::horizon_s); like that one,
+  /// at most the time to the goal plus stopping_s.
+  double horizon_s = 0.0;
 };
 
 /// Tuning of CollisionAvoider.

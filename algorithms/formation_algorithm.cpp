@@ -34,10 +34,12 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   std::unique_ptr<FormationAlgorithm> a(new FormationAlgorithm());
   a->kind_ = kind;
   if (Status s = check_known_args(
-          args, {"vip",        "photographer",  "protectors",   "buffer",        "distance",      "assign",
-                 "hysteresis", "predict_s",     "detect_range", "detect_from",   "idle",          "tolerance",
-                 "clearance",  "turn_radius",   "keep_speed",   "follow",        "follow_lead_s", "turn_stop",
-                 "settle_vip", "vip_clearance", "ring_radius",  "hold_standoff", "settle_mates"});
+          args, {"vip",         "photographer",  "protectors",   "buffer",          "distance",
+                 "assign",      "hysteresis",    "predict_s",    "detect_range",    "detect_from",
+                 "idle",        "tolerance",     "clearance",    "turn_radius",     "keep_speed",
+                 "follow",      "follow_lead_s", "turn_stop",    "settle_vip",      "vip_clearance",
+                 "ring_radius", "hold_standoff", "settle_mates", "avoid_horizon_s", "vip_horizon_s",
+                 "hold_drift"});
       !s.ok()) {
     return s;
   }
@@ -76,6 +78,9 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "tolerance", 0.01, 1000.0, a->tolerance_m_); !s.ok()) return s;
   if (Status s = read_double(args, "hold_standoff", 0.0, kMaxFormationBufferM, a->hold_standoff_m_); !s.ok())
     return s;
+  double hold_drift_m = 0.0;
+  if (Status s = read_double(args, "hold_drift", 0.0, kMaxFormationBufferM, hold_drift_m); !s.ok()) return s;
+  if (hold_drift_m > 0) a->station_.emplace(hold_drift_m, a->tolerance_m_);
   if (args.contains("ring_radius")) {
     double radius = 0;
     if (Status s = read_double(args, "ring_radius", 0.001, kMaxFormationBufferM, radius); !s.ok()) return s;
@@ -84,13 +89,18 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
   if (Status s = read_double(args, "clearance", 0.0, 100.0, a->clearance_m_); !s.ok()) return s;
   double vip_clearance_m = a->clearance_m_;
   if (Status s = read_double(args, "vip_clearance", 0.0, 100.0, vip_clearance_m); !s.ok()) return s;
-  if (Status s = read_double(args, "turn_radius", 0.0, 100.0, a->turn_radius_m_); !s.ok()) return s;
-  if (Status s = read_bool(args, "keep_speed", a->keep_speed_); !s.ok()) return s;
+  CollisionAvoiderParams avoider;
+  if (Status s = read_double(args, "turn_radius", 0.0, 100.0, avoider.turn_radius_m); !s.ok()) return s;
+  if (Status s = read_bool(args, "keep_speed", avoider.lead_to_goal); !s.ok()) return s;
   choice = static_cast<size_t>(a->follow_);
   if (Status s = read_choice(args, "follow", {"none", "photographer", "all"}, choice); !s.ok()) return s;
   a->follow_ = static_cast<SlotFollowMode>(choice);  // listed in the enum's order
   if (Status s = read_double(args, "follow_lead_s", 0.0, kMaxPredictS, a->follow_lead_s_); !s.ok()) return s;
-  if (Status s = read_bool(args, "turn_stop", a->turn_stop_); !s.ok()) return s;
+  if (Status s = read_bool(args, "turn_stop", avoider.may_stop); !s.ok()) return s;
+  if (Status s = read_double(args, "avoid_horizon_s", 0.1, kMaxPredictS, avoider.horizon_s); !s.ok())
+    return s;
+  double vip_horizon_s = avoider.horizon_s;
+  if (Status s = read_double(args, "vip_horizon_s", 0.1, kMaxPredictS, vip_horizon_s); !s.ok()) return s;
   if (Status s = read_bool(args, "settle_vip", a->settle_vip_); !s.ok()) return s;
   if (Status s = read_double(args, "settle_mates", 0.01, 1.0, a->settle_mates_); !s.ok()) return s;
   if (a->predict_s_ > 0) {
@@ -105,23 +115,17 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     // with the turning model that holds for their settling disks, and on the way team-mates keep the full
     // clearance (GPS noise on both boats eats half a metre of a 1 m disk).
     const double slot_m = std::min(a->clearance_m_, 0.5 * a->params_.buffer_m);
-    const double mate_m = a->turn_radius_m_ > 0 ? a->clearance_m_ : slot_m;
-    std::vector<std::string> ids = {vip, photographer};
-    std::vector<double> radii = {vip_clearance_m, a->clearance_m_};
-    for (const std::string& p : a->protectors_) {
-      ids.push_back(p);
-      radii.push_back(mate_m);
-    }
+    const double mate_m = avoider.turn_radius_m > 0 ? a->clearance_m_ : slot_m;
     // With the turning model the VIP keeps its disk even while settling into a slot near it, and
     // team-mates keep a smaller one (the slots are buffer apart); with straight lines that made boats
     // collide more (docs/PAPER.md), so there nothing is avoided while settling.
-    std::vector<double> settle_radii;
-    if (a->turn_radius_m_ > 0) {
-      settle_radii = {a->settle_vip_ ? vip_clearance_m : 0.0, 0.0};  // the VIP, the photographer
-      settle_radii.resize(ids.size(), a->settle_mates_ * slot_m);
-    }
-    a->traffic_ = TrafficAvoidance(std::move(ids), std::move(radii), std::move(settle_radii),
-                                   a->turn_radius_m_, a->keep_speed_, a->turn_stop_);
+    const bool turning = avoider.turn_radius_m > 0;
+    std::vector<AvoidedAgent> agents = {
+        {vip, vip_clearance_m, turning && a->settle_vip_ ? vip_clearance_m : 0.0, vip_horizon_s},
+        {photographer, a->clearance_m_, 0.0}};
+    for (const std::string& p : a->protectors_)
+      agents.push_back({p, mate_m, turning ? a->settle_mates_ * slot_m : 0.0});
+    a->traffic_ = TrafficAvoidance(std::move(agents), avoider);
   }
   a->vip_view_ = FleetView({vip, photographer});
   a->protector_view_ = FleetView(a->protectors_);
@@ -285,11 +289,16 @@ void FormationAlgorithm::execute(AlgorithmContext& ctx) {
           away.norm() > 1e-9 ? Eigen::Vector2d(away.normalized()) : Eigen::Vector2d::UnitX();
       hold = *vip + hold_standoff_m_ * dir;
     }
-    const Eigen::Vector2d s = traffic_.steer(ctx, own, hold);
-    (void)ctx.platform.move_to(Eigen::Vector3d(s.x(), s.y(), *altitude_m_), tolerance_m_);
+    if (station_ && !station_->should_return(ctx.now_s, own, hold)) {
+      (void)ctx.platform.move_to(pose.position, tolerance_m_);  // stopped: the noise is not worth a turn
+    } else {
+      const Eigen::Vector2d s = traffic_.steer(ctx, own, hold);
+      (void)ctx.platform.move_to(Eigen::Vector3d(s.x(), s.y(), *altitude_m_), tolerance_m_);
+    }
     publish(ctx, -1, false);
     return;
   }
+  if (station_) station_->reset();
   if (!formed) guard_ring(*vip);
   slot_velocities(ctx, *vip, aim, formed);
 

@@ -22,6 +22,9 @@
 ///   ring_radius       m, (0, 10000]: the guard ring's radius (default below)
 ///   hold_standoff=0   m, [0, 10000], idle=hold only: a start closer than this to where the VIP is now is
 ///                     held this far from the VIP instead, on the protector's present bearing from it
+///   hold_drift=0      m, [0, 10000], idle=hold only: > 0 keeps a boat stopped while its averaged GPS fix
+///                     is within this distance of the point it holds, instead of coming about for every
+///                     noisy fix outside the tolerance (StationKeeping, station_keeping.h); 0: as before
 ///   tolerance=1       m, arrival radius passed to move_to, [0.01, 1000]
 ///   clearance=1.5     m, [0, 100]: keep this far from the VIP and the photographer, and
 ///                     min(clearance, buffer/2) from every other protector (CollisionAvoider,
@@ -45,6 +48,12 @@
 ///                     when the photographer (all: and the VIP) move at their published velocities
 ///                     (agent.{id}.heading, .speed), by differencing the formation over 1 s; none (the
 ///                     default) calls move_to() as before. Detours and holding still use move_to().
+///   avoid_horizon_s=4  s, [0.1, 60]: how far ahead the avoidance tests each candidate path (at most to the
+///                     slot plus the coasting time; CollisionAvoiderParams::horizon_s)
+///   vip_horizon_s=avoid_horizon_s  s, [0.1, 60]: the same for the VIP's disk alone (KeepOut::horizon_s): a
+///                     boat that turns toward a VIP it can see 4 s ahead ends up facing it, stopped, with
+///                     no turn out that keeps clear; the VIP holds or drifts, so a straight extrapolation
+///                     of it stays good for longer than of the team-mates or the photographer
 ///   follow_lead_s=0   s, [0, 60], with follow: the avoidance tests the way to the slot plus its velocity
 ///                     times this (where a following boat heads; SurfaceGuidance: 4 s), not to the slot
 ///
@@ -69,6 +78,7 @@
 #include "algorithms/fleet_view.h"
 #include "algorithms/formation_slots.h"
 #include "algorithms/slot_arbitration.h"
+#include "algorithms/station_keeping.h"
 #include "algorithms/track_predictor.h"
 #include "algorithms/traffic_avoidance.h"
 
@@ -132,15 +142,13 @@ class FormationAlgorithm final : public Algorithm {
   bool detect_from_vip_only_ = false;       // detect_from=vip
   bool idle_hold_ = false;                  // idle=hold
   std::optional<Eigen::Vector3d> start_m_;  // where the algorithm started (idle=hold)
+  std::optional<StationKeeping> station_;   // hold_drift > 0
   double tolerance_m_ = 1.0;
   double hold_standoff_m_ = 0.0;
   std::optional<double> ring_radius_m_;  // nullopt: max(buffer, n*buffer/(2*pi))
   double clearance_m_ = kDefaultClearanceM;
-  double turn_radius_m_ = 0.0;
-  bool keep_speed_ = false;
   SlotFollowMode follow_ = SlotFollowMode::kNone;
   double follow_lead_s_ = 0.0;
-  bool turn_stop_ = true;
   bool settle_vip_ = true;
   double settle_mates_ = kDefaultSettleMates;
   std::vector<std::string> protectors_;

@@ -19,8 +19,9 @@ Status read_avoidance(const AlgorithmArgs& args, std::vector<std::string> fallba
   }
   double clearance = kDefaultClearanceM;
   if (Status s = read_double(args, "clearance", 0.0, 100.0, clearance); !s.ok()) return s;
-  std::vector<double> radii(ids.size(), clearance);
-  out = TrafficAvoidance(std::move(ids), std::move(radii));
+  std::vector<AvoidedAgent> agents;
+  for (std::string& id : ids) agents.push_back({std::move(id), clearance});
+  out = TrafficAvoidance(std::move(agents));
   return Status();
 }
 

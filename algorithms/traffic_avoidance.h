@@ -19,19 +19,21 @@ namespace flotilla::algorithms {
 /// mission outcome, for GPS noise on both positions).
 inline constexpr double kDefaultClearanceM = 1.5;
 
+/// One agent to keep clear of (CollisionAvoider's KeepOut, by id).
+struct AvoidedAgent {
+  std::string id;
+  double radius_m = kDefaultClearanceM;  ///< keep-out radius; <= 0 ignores the agent
+  double settle_radius_m = 0.0;  ///< while settling into a goal (KeepOut::settle_radius_m; 0: not then)
+  double horizon_s = 0.0;        ///< look-ahead for this one (KeepOut::horizon_s; 0: the avoider's)
+};
+
 class TrafficAvoidance {
  public:
-  /// Avoids agents @p ids, agent i by @p radii_m[i] metres (a radius <= 0 ignores it), and by
-  /// @p settle_radii_m[i] while settling into a goal (KeepOut::settle_radius_m; missing: 0, not then). A
-  /// vehicle that turns on circles of @p turn_radius_m (> 0: a boat) is steered by the paths it can follow
-  /// (CollisionAvoiderParams::turn_radius_m), from its own pose. @p lead_to_goal: detour targets as far
-  /// ahead as the goal (CollisionAvoiderParams::lead_to_goal). @p may_stop: a turning vehicle may stop
-  /// when no turn is safe (CollisionAvoiderParams::may_stop).
-  TrafficAvoidance(std::vector<std::string> ids, std::vector<double> radii_m,
-                   std::vector<double> settle_radii_m = {}, double turn_radius_m = 0.0,
-                   bool lead_to_goal = false, bool may_stop = true);
+  /// Avoids @p agents with @p params. A vehicle with params.turn_radius_m > 0 (a boat) is steered by the
+  /// paths it can follow from its own pose (CollisionAvoiderParams::turn_radius_m).
+  explicit TrafficAvoidance(std::vector<AvoidedAgent> agents, const CollisionAvoiderParams& params = {});
   /// Avoids nobody.
-  TrafficAvoidance() : TrafficAvoidance({}, {}) {}
+  TrafficAvoidance() : TrafficAvoidance(std::vector<AvoidedAgent>{}) {}
 
   /// Where to move this tick on the way from @p own_m to @p goal_m, keeping clear of the known positions
   /// of the agents (unknown ones are skipped).
@@ -41,9 +43,8 @@ class TrafficAvoidance {
   bool detoured() const { return detoured_; }
 
  private:
-  FleetView view_;
-  std::vector<double> radii_m_;
-  std::vector<double> settle_radii_m_;
+  std::vector<AvoidedAgent> agents_;
+  FleetView view_;  // agents_' ids, in order
   bool turning_ = false;
   bool detoured_ = false;
   std::vector<KeepOut> keep_outs_;

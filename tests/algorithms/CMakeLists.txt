@@ -4,6 +4,7 @@ flotilla_add_test(hungarian_test SOURCES hungarian_test.cpp LIBS flotilla_geomet
 flotilla_add_test(track_predictor_test SOURCES track_predictor_test.cpp LIBS flotilla_geometry)
 flotilla_add_test(mission_outcome_test SOURCES mission_outcome_test.cpp LIBS flotilla_geometry)
 flotilla_add_test(collision_avoidance_test SOURCES collision_avoidance_test.cpp LIBS flotilla_geometry)
+flotilla_add_test(station_keeping_test SOURCES station_keeping_test.cpp LIBS flotilla_geometry)
 flotilla_add_test(slot_arbitration_test SOURCES slot_arbitration_test.cpp LIBS flotilla_algorithms)
 flotilla_add_test(circle_carrot_test SOURCES circle_carrot_test.cpp LIBS flotilla_algorithms)
 flotilla_add_test(formation_algorithm_test SOURCES formation_algorithm_test.cpp LIBS flotilla_algorithms)

@@ -41,6 +41,25 @@ TEST(CollisionAvoider, ObstacleDeadAheadIsPassedToStarboard) {
   EXPECT_NEAR((d.target_m - own).norm(), CollisionAvoiderParams{}.lead_m, 1e-9);
 }
 
+// Tests KeepOut::horizon_s: an obstacle 6 m ahead (4.5 m to its disk, 4.5 s at 1 m/s) is beyond the
+// default 4 s look-ahead, so the way is taken straight; with its own 8 s horizon it is passed, and the
+// other obstacle keeps the avoider's horizon.
+TEST(CollisionAvoider, AKeepOutsOwnHorizonLooksFurtherForItAlone) {
+  const Eigen::Vector2d own(0.0, 0.0), goal(20.0, 0.0);
+  KeepOut far_ahead{{6.0, 0.0}, 1.5, {0.0, 0.0}};
+  CollisionAvoider avoider;
+  EXPECT_FALSE(avoider.steer(0.0, own, goal, {far_ahead}).detour);
+  far_ahead.horizon_s = 8.0;
+  const SteerDecision d = avoider.steer(0.0, own, goal, {far_ahead});
+  EXPECT_TRUE(d.detour);
+  EXPECT_GE(ray_miss(own, d.target_m, far_ahead.centre_m), 1.5 - 1e-9);
+  // A second obstacle as far ahead on the other heading still counts for 4 s only.
+  CollisionAvoider other;
+  const KeepOut near_default{{6.0, 0.0}, 1.5, {0.0, 0.0}};
+  const KeepOut long_off_course{{0.0, 30.0}, 1.5, {0.0, 0.0}, 0.0, 8.0};
+  EXPECT_FALSE(other.steer(0.0, own, goal, {near_default, long_off_course}).detour);
+}
+
 // Tests that lead_to_goal puts a detour's target as far along the chosen heading as the goal is, on the same
 // heading as without it, and never nearer than lead_m.
 TEST(CollisionAvoider, LeadToGoalPutsTheDetourTargetAsFarAsTheGoal) {

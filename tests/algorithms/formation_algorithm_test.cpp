@@ -95,6 +95,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArgsCase{"line", with(formation_args(), "vip_clearance", "-1"), "vip_clearance"},
                       BadArgsCase{"line", with(formation_args(), "ring_radius", "0"), "ring_radius"},
                       BadArgsCase{"line", with(formation_args(), "hold_standoff", "-1"), "hold_standoff"},
+                      BadArgsCase{"line", with(formation_args(), "hold_drift", "-1"), "hold_drift"},
+                      BadArgsCase{"line", with(formation_args(), "avoid_horizon_s", "0"), "avoid_horizon_s"},
+                      BadArgsCase{"line", with(formation_args(), "vip_horizon_s", "61"), "vip_horizon_s"},
                       BadArgsCase{"line", with(formation_args(), "hysteresis", "-1"), "hysteresis"},
                       BadArgsCase{"line", formation_args("p0,p1,p0"), "protectors"},
                       BadArgsCase{"line", formation_args("p0,vip"), "protectors"},
@@ -323,6 +326,34 @@ TEST(FormationAlgorithm, IdleHoldKeepsTheStartUntilDetection) {
   put_location(kb, "cam", {6.0, 0.0});
   EXPECT_LT((tick(kb, p) - Eigen::Vector2d(3.0, 0.0)).norm(), 1e-9);  // detected: the middle point
   EXPECT_EQ(slot_of(kb, "p0"), 0);
+}
+
+// Tests hold_drift: a protector holding its start stays stopped where it is while it is less than
+// hold_drift from it (a boat would come about for it), and goes back once it is farther.
+TEST(FormationAlgorithm, HoldDriftKeepsAHoldingBoatStoppedNearItsStart) {
+  kb::KnowledgeBase kb(kb::writer_id_for("p0"));
+  put_location(kb, "vip", kVip);
+  put_location(kb, "cam", {40.0, 0.0});
+  const AlgorithmArgs hold = with(with(formation_args("p0"), "detect_range", "10"), "idle", "hold");
+  Protector plain{"p0", RecordingPlatform({-3.0, 4.0, 0.0}), make("line", hold)};
+  Protector keeping{"p0", RecordingPlatform({-3.0, 4.0, 0.0}), make("line", with(hold, "hold_drift", "2"))};
+  (void)tick(kb, plain, 0.0);
+  (void)tick(kb, keeping, 0.0);
+  plain.platform.place({-3.0, 5.5, 0.0});  // 1.5 m off: outside the 1 m tolerance, inside 2 m
+  keeping.platform.place({-3.0, 5.5, 0.0});
+  double t = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    t += 0.1;
+    EXPECT_LT((tick(kb, plain, t) - Eigen::Vector2d(-3.0, 4.0)).norm(), 1e-9);
+    EXPECT_LT((tick(kb, keeping, t) - Eigen::Vector2d(-3.0, 5.5)).norm(), 1e-9);  // stays stopped
+  }
+  keeping.platform.place({-3.0, 7.0, 0.0});  // 3 m off: back to the start once the average is past 2 m
+  bool back = false;
+  for (int k = 0; k < 100 && !back; ++k) {
+    t += 0.1;
+    back = (tick(kb, keeping, t) - Eigen::Vector2d(-3.0, 4.0)).norm() < 1e-9;
+  }
+  EXPECT_TRUE(back);
 }
 
 // Tests the GAMS side order (ZoneCoverage::line_formation, whose x is latitude): slot 1 is on P0's left and
