@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/test_files.h"
+#include "verify/campaign/directory_lock.h"
 #include "verify/campaign/trial_record.h"
 
 namespace flotilla::verify {
@@ -72,6 +73,28 @@ std::map<uint64_t, std::string> results(const std::string& dir) {
 std::vector<std::string> verify_args(const std::string& out, const std::string& trials,
                                      const std::string& jobs) {
   return {"verify", kScenario, "--out", out, "--trials", trials, "--jobs", jobs, "--seed", "5"};
+}
+
+// Tests that a folder another campaign holds is refused with one error naming it and the holder, its rows
+// untouched (two campaigns on one folder used to interleave rows and break each other's trials); once the
+// holder is gone the campaign runs there again.
+TEST(CampaignE2e, ASecondCampaignOnTheSameFolderIsRefused) {
+  const std::string dir = temp_dir("locked");
+  std::string log;
+  ASSERT_EQ(run(verify_args(dir, "4", "1"), &log), 0) << log;
+  const auto before = results(dir);
+  ASSERT_EQ(before.size(), 4u);
+  {
+    DirectoryLock holder;  // stands for a campaign running there
+    ASSERT_TRUE(DirectoryLock::acquire(dir, holder).ok());
+    EXPECT_EQ(run(verify_args(dir, "4", "1"), &log), 2) << log;
+    EXPECT_NE(log.find(dir + " is in use by another campaign (pid " + std::to_string(::getpid()) + ")"),
+              std::string::npos)
+        << log;
+    EXPECT_EQ(results(dir), before);
+  }
+  ASSERT_EQ(run(verify_args(dir, "4", "1"), &log), 0) << log;  // resumed: nothing left to run
+  EXPECT_EQ(results(dir), before);
 }
 
 // Tests that the result does not depend on --jobs, and that 2 shards merged equal the unsharded campaign.

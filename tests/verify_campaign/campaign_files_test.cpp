@@ -1,5 +1,6 @@
 // Tests of the campaign files: trials.csv rows, torn tails, the appender, campaign.json checks, summary.json.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include "tests/support/test_files.h"
 #include "verify/campaign/campaign_params.h"
 #include "verify/campaign/campaign_summary.h"
+#include "verify/campaign/directory_lock.h"
 #include "verify/campaign/shard_merge.h"
 #include "verify/campaign/trial_record.h"
 
@@ -46,6 +48,32 @@ TrialRecord row(uint64_t trial, TrialOutcome outcome, double x = 1.5) {
 }
 
 using flotilla::testing::file_text;
+
+// Tests DirectoryLock: a second lock on a held folder is refused naming the folder and the holder's pid (also
+// from this process: flock locks open files, not processes), and the folder is free again once the holder is
+// gone; a folder that does not exist is named with the lock file.
+TEST(DirectoryLock, ASecondLockOnAHeldFolderIsRefused) {
+  const std::string dir = temp_dir("lock");
+  {
+    DirectoryLock first;
+    ASSERT_TRUE(DirectoryLock::acquire(dir, first).ok());
+    EXPECT_TRUE(first.held());
+    DirectoryLock second;
+    const Status s = DirectoryLock::acquire(dir, second);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.message(), dir + " is in use by another campaign (pid " + std::to_string(::getpid()) +
+                               "): let it finish, stop it, or choose another --out");
+    EXPECT_FALSE(second.held());
+    DirectoryLock moved = std::move(first);  // the lock moves with the object
+    EXPECT_FALSE(DirectoryLock::acquire(dir, second).ok());
+  }
+  DirectoryLock again;
+  EXPECT_TRUE(DirectoryLock::acquire(dir, again).ok());
+  const Status missing = DirectoryLock::acquire(dir + "/nope", again);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.message().find(dir + "/nope/.lock: cannot open"), std::string::npos) << missing.message();
+  EXPECT_TRUE(again.held());  // a failed acquire leaves the lock it was given alone
+}
 
 // Tests that a row survives format -> read unchanged, infinities and the empty first_failure_s included.
 TEST(TrialRecord, RoundTripsThroughCsv) {

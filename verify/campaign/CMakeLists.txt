@@ -12,6 +12,7 @@ add_library(flotilla_campaign STATIC
   campaign_tracker.cpp
   cross_entropy_stage.cpp
   danger_score.cpp
+  directory_lock.cpp
   progress_line.cpp
   shard_merge.cpp
   trial_record.cpp

@@ -20,6 +20,7 @@
 #include "verify/campaign/campaign_report.h"
 #include "verify/campaign/campaign_runner.h"
 #include "verify/campaign/cross_entropy_stage.h"
+#include "verify/campaign/directory_lock.h"
 #include "verify/campaign/progress_line.h"
 #include "verify/campaign/shard_merge.h"
 #include "verify/cli/sil_command.h"
@@ -392,6 +393,18 @@ int run_verify_command(const std::vector<std::string>& args) {
   for (const auto& [name, spec] : config.scenario.inputs) config.params.inputs.push_back(name);
   if (config.scenario.derived_inputs) {
     for (const std::string& name : derived_input_names()) config.params.inputs.push_back(name);
+  }
+  // One campaign per folder (directory_lock.h), held until this command returns.
+  std::error_code made;
+  std::filesystem::create_directories(out_dir, made);
+  if (made) {
+    std::fprintf(stderr, "flotilla verify: %s: cannot create: %s\n", out_dir.c_str(), made.message().c_str());
+    return 2;
+  }
+  DirectoryLock lock;
+  if (Status s = DirectoryLock::acquire(out_dir, lock); !s.ok()) {
+    std::fprintf(stderr, "flotilla verify: %s\n", s.message().c_str());
+    return 2;
   }
   install_interrupt_handler();
   Proposal proposal;
