@@ -115,11 +115,11 @@ Status FormationAlgorithm::make(FormationKind kind, const AlgorithmArgs& args,
     // with the turning model that holds for their settling disks, and on the way team-mates keep the full
     // clearance (GPS noise on both boats eats half a metre of a 1 m disk).
     const double slot_m = std::min(a->clearance_m_, 0.5 * a->params_.buffer_m);
-    const double mate_m = avoider.turn_radius_m > 0 ? a->clearance_m_ : slot_m;
+    const bool turning = avoider.turn_radius_m > 0;
+    const double mate_m = turning ? a->clearance_m_ : slot_m;
     // With the turning model the VIP keeps its disk even while settling into a slot near it, and
     // team-mates keep a smaller one (the slots are buffer apart); with straight lines that made boats
     // collide more (docs/PAPER.md), so there nothing is avoided while settling.
-    const bool turning = avoider.turn_radius_m > 0;
     std::vector<AvoidedAgent> agents = {
         {vip, vip_clearance_m, turning && a->settle_vip_ ? vip_clearance_m : 0.0, vip_horizon_s},
         {photographer, a->clearance_m_, 0.0}};
